@@ -1,0 +1,90 @@
+"""Sampled trajectories ``x(t), y(t)`` for figures.
+
+Vacuum and linear drag use their closed forms; other media integrate the equations of motion
+with DOP853 (``rtol=1e-10``) and its dense output.  Not a hot path: it serves plots.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike
+from scipy.integrate import solve_ivp
+
+from arcmax.params import Medium, check_angles, make_medium
+from arcmax.reference import reference_sweep
+
+
+def _closed_form(medium: Medium, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    c, s, v0, g, n = np.cos(theta), np.sin(theta), medium.v0, medium.g, medium.n
+    if medium.model == "vacuum" or n == 0.0:
+        return v0 * c * t, v0 * s * t - 0.5 * g * t**2
+    # x = v0 c (1 - e^{-nt})/n,  y = (v0 s + g/n)(1 - e^{-nt})/n - g t/n
+    decay = -np.expm1(-n * t) / n
+    return v0 * c * decay, (v0 * s + g / n) * decay - g * t / n
+
+
+def _integrated(medium: Medium, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    n, g, p, v0 = medium.n, medium.g, medium.p, medium.v0
+
+    def rhs(_t: float, y: np.ndarray) -> list[float]:
+        speed = np.hypot(y[2], y[3])
+        drag = n * speed ** (p - 1.0) if speed > 0.0 else 0.0
+        return [y[2], y[3], -drag * y[2], -g - drag * y[3]]
+
+    sol = solve_ivp(
+        rhs,
+        (0.0, float(t[-1])),
+        [0.0, 0.0, v0 * np.cos(theta), v0 * np.sin(theta)],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12 * np.array([medium.length_scale] * 2 + [v0] * 2),
+        dense_output=True,
+    )
+    xy = sol.sol(t)
+    return xy[0], xy[1]
+
+
+def trajectory(
+    model: str,
+    theta_rad: ArrayLike,
+    *,
+    n: float = 0.0,
+    v0: float = 1.0,
+    g: float = 1.0,
+    p: float | None = None,
+    samples: int = 200,
+) -> pd.DataFrame:
+    """Sample the path ``x(t), y(t)`` from launch to landing at each angle.
+
+    Parameters
+    ----------
+    model, n, v0, g, p
+        As for :func:`arcmax.sweep`.
+    theta_rad : array_like
+        Launch angles, radians, ``0 < theta <= pi/2``.
+    samples : int, default 200
+        Points per trajectory, evenly spaced in time from 0 to the flight time.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long format: ``theta_rad``, ``theta_deg``, ``t`` (s), ``x`` (m), ``y`` (m).
+    """
+    medium = make_medium(model, n=n, v0=v0, g=g, p=p)
+    theta = check_angles(theta_rad)
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
+        raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
+    flight = reference_sweep(
+        medium.model, theta, n=medium.n, v0=medium.v0, g=medium.g, p=medium.p, rtol=1e-10
+    )["flight_time"]
+    frames = []
+    for th, tf in zip(theta, flight, strict=True):
+        t = np.linspace(0.0, tf, samples)
+        closed = medium.model in ("vacuum", "linear")
+        x, y = (_closed_form if closed else _integrated)(medium, float(th), t)
+        y[-1] = 0.0  # the landing point, exactly
+        frames.append(
+            pd.DataFrame({"theta_rad": th, "theta_deg": np.degrees(th), "t": t, "x": x, "y": y})
+        )
+    return pd.concat(frames, ignore_index=True)

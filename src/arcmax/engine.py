@@ -1,23 +1,82 @@
 """Dispatch of a validated :class:`~arcmax.params.Medium` to its numerical method.
 
-PROVISIONAL: delegates to the time-domain reference until the fast core lands.
+The core methods (:mod:`arcmax.core`) work in units ``v0 = g = 1``; this module picks the
+method for each angle and scales the results back: lengths by ``v0^2/g``, times by ``v0/g``,
+speeds by ``v0``.  That every length is ``(v0^2/g) Lambda(beta, theta)`` is the scaling law
+that the property tests check.
+
+========== ===================================================================
+model      method
+========== ===================================================================
+vacuum     closed forms (:mod:`arcmax.core.vacuum`)
+linear     closed forms with a Lambert-W flight time (:mod:`arcmax.core.linear`);
+           hodograph quadrature where the closed-form arc length cancels
+           (``beta < 0.1`` or ``theta < 1 deg``)
+quadratic  hodograph quadrature with the closed-form speed (:mod:`arcmax.core.hodograph`)
+power      hodograph quadrature, nested quadrature for the speed
+========== ===================================================================
+
+The vertical throw ``theta = pi/2`` of a drag model uses :mod:`arcmax.core.vertical`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from arcmax.core.flight import Flight
+from arcmax.core.hodograph import hodograph_flight
+from arcmax.core.linear import closed_form_ok, linear_flight
+from arcmax.core.vacuum import vacuum_flight
+from arcmax.core.vertical import vertical_flight
 from arcmax.params import Medium
-from arcmax.reference import reference_sweep
 
-METHODS = {
-    "vacuum": ("reference", 1e-10),
-    "linear": ("reference", 1e-10),
-    "quadratic": ("reference", 1e-10),
-    "power": ("reference", 1e-10),
+#: The stated relative accuracy of arc length, flight time and range (the tests measure
+#: ~1e-12 or better against independent references).
+ACCURACY = 1e-10
+
+#: Method and stated relative accuracy of each model, as recorded in result metadata.
+METHODS: dict[str, tuple[str, float]] = {
+    "vacuum": ("closed-form", ACCURACY),
+    "linear": ("closed-form+lambert-w; hodograph-quadrature near beta=0 and theta=0", ACCURACY),
+    "quadratic": ("hodograph-quadrature, closed-form speed", ACCURACY),
+    "power": ("hodograph-quadrature, quadrature speed", ACCURACY),
 }
 
 
+def dimensionless_flight(medium: Medium, theta: np.ndarray) -> Flight:
+    """Flight quantities in units ``v0 = g = 1`` for checked angles ``theta`` (radians)."""
+    beta = medium.beta
+    if beta == 0.0:
+        return vacuum_flight(theta)
+    out = Flight.empty(len(theta))
+    vertical = theta >= np.pi / 2
+    if medium.model == "linear":
+        closed = closed_form_ok(theta, beta) | vertical
+        if closed.any():
+            out.put(closed, linear_flight(theta[closed], beta))
+        rest = ~closed
+    else:
+        if vertical.any():
+            out.put(vertical, vertical_flight(beta, medium.p))
+        rest = ~vertical
+    if rest.any():
+        out.put(rest, hodograph_flight(theta[rest], beta, medium.p))
+    return out
+
+
 def evaluate(medium: Medium, theta: np.ndarray) -> dict[str, np.ndarray]:
-    """Return the sweep quantities in physical units for checked angles ``theta``."""
-    return reference_sweep(medium.model, theta, n=medium.n, v0=medium.v0, g=medium.g, p=medium.p)
+    """The sweep quantities in physical units for checked angles ``theta``.
+
+    Returns a dict with ``arc_length`` and ``range`` (m), ``flight_time`` (s),
+    ``max_height`` (m), ``impact_speed`` (m/s) and ``impact_angle_deg``.
+    """
+    flight = dimensionless_flight(medium, np.asarray(theta, dtype=float))
+    length, time = medium.length_scale, medium.time_scale
+    return {
+        "arc_length": flight.arc_length * length,
+        "flight_time": flight.flight_time * time,
+        "range": flight.range * length,
+        "max_height": flight.max_height * length,
+        "impact_speed": flight.impact_speed * medium.v0,
+        "impact_angle_deg": np.degrees(flight.impact_angle),
+    }

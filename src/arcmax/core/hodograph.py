@@ -1,0 +1,321 @@
+"""Drag along the velocity, ``F/m = -beta |v|^(p-1) v``: the hodograph method (``v0 = g = 1``).
+
+Write the velocity's direction ``phi`` through ``z = artanh(sin phi)`` (so ``dz = dphi/cos phi``,
+``cosh z = sec phi``).  Along the path ``z`` falls monotonically from ``z0 = artanh(sin theta)``
+at launch through 0 at the apex.  The horizontal velocity ``u`` obeys
+``d(u^-p)/dz = -p beta cosh^p z``, so with ``c = cos theta``
+
+.. math::
+
+    u(z)^{-p} = c^{-p}\\,q(z),\\qquad
+    q(z) = 1 + p\\beta\\int_z^{z_0} (c\\cosh\\zeta)^p\\,d\\zeta,\\qquad
+    v(z) = c\\cosh z\\; q(z)^{-1/p},
+
+which is closed-form for ``p = 1`` and ``p = 2`` and a quadrature of an entire function
+otherwise.  Every flight quantity is then a one-dimensional quadrature in ``z``:
+
+.. math::
+
+    ds = v^2\\,|dz|,\\quad dt = v\\,|dz|,\\quad dx = v^2\\operatorname{sech}z\\,|dz|,\\quad
+    dy = -v^2\\tanh z\\,|dz| ,
+
+and the landing ``z_f < 0`` is the root of ``H = \\int_{z_f}^0 v^2 |\\tanh z|\\,dz`` where
+``H`` is the apex height.
+
+Numerics.  Composite Gauss–Legendre panels, marched panel by panel with every angle in one
+array (no loop over angles): the ascent from ``z0`` down to 0 on panels that grow
+geometrically from width ``1/(p beta)`` (the relaxation scale: ``q`` has a branch point
+``1/(p beta)`` beyond ``z0``) up to :data:`MAX_WIDTH`; the descent from 0 until the drop in
+height exceeds ``H``.  In the landing panel the root is found by safeguarded Newton steps,
+each a fresh Gauss rule on ``[a, z]``, so the landing is resolved to relative precision even
+for tiny angles.  Far down the descent (``|z| > 19``, where ``tanh z = 1`` in double precision)
+the speed reaches the terminal speed ``beta^(-1/p)`` to rounding, and the rest of the fall is
+done in closed form.  Integrands are analytic within ``pi/2`` of the real axis, so panels of
+width 1 with 12 (closed-form ``q``) or 20 (quadrature ``q``) nodes reach rounding level.
+
+Accuracy: relative error below 1e-12 for ``0 < beta <= 1000``, ``0.25 <= p <= 4`` and
+``0 < theta < pi/2`` (checked against the DOP853 reference and mpmath in the tests).
+``theta = pi/2`` is handled by :mod:`arcmax.core.vertical`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from arcmax.core.flight import Flight
+from arcmax.core.quadrature import cumulative_matrix, gauss_legendre
+
+#: Largest panel width in z: analytic strip half-width pi/2 gives Bernstein rho ~ 6.4.
+MAX_WIDTH = 1.0
+#: Beyond this |z|, tanh z == 1 and sech z < 1.2e-8 in double precision.
+TAIL_Z = 19.0
+#: Relative closeness of the speed to the terminal speed that counts as reached.
+TERMINAL_RTOL = 4e-16
+#: Newton iterations for the landing root (quadratic convergence from a linear guess).
+NEWTON_STEPS = 60
+#: Hard cap on panels per leg: guards against a parameter regime outside the promise.
+MAX_PANELS = 20000
+
+
+class _Medium:
+    """``beta``, ``p`` and how to integrate ``(c cosh z)^p`` between two points."""
+
+    def __init__(self, beta: float, p: float) -> None:
+        self.beta = beta
+        self.p = p
+        self.closed = p in (1.0, 2.0)
+        self.order = 12 if self.closed else 20
+        self.x, self.w = gauss_legendre(self.order)
+        if not self.closed:
+            self.cum = cumulative_matrix(self.order)
+
+    def inverse_root(self, q: np.ndarray) -> np.ndarray:
+        """``q^(-1/p)``, with the cheaper forms for p = 1 and 2."""
+        if self.p == 1.0:
+            return 1.0 / q
+        if self.p == 2.0:
+            return 1.0 / np.sqrt(q)
+        return q ** (-1.0 / self.p)
+
+    def power_integral(self, c: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """``int_lo^hi (c cosh z)^p dz`` in closed form (p = 1, 2), elementwise."""
+        d, m = hi - lo, hi + lo
+        if self.p == 1.0:
+            return 2.0 * c * np.cosh(0.5 * m) * np.sinh(0.5 * d)
+        return c * c * 0.5 * (d + np.cosh(m) * np.sinh(d))
+
+    def panel(
+        self,
+        c: np.ndarray,
+        a: np.ndarray,
+        b: np.ndarray,
+        q_ref: np.ndarray,
+        from_top: bool,
+        cumulative: bool = False,
+    ) -> tuple[np.ndarray, ...]:
+        """Integrate one panel ``[a, b]`` per angle.
+
+        ``q`` at a node ``z`` is ``q_ref + p beta I(z, b)`` when ``from_top`` (the ascent,
+        ``q_ref = q(b)``) and ``q_ref + p beta I(a, z)`` otherwise (the descent, ``q_ref =
+        q(a)``), with ``I`` the integral of ``(c cosh)^p``.  Returns ``sums`` of shape
+        ``(5, k)``: the integrals of ``v^2, v, v^2 sech z, v^2 |tanh z|`` over the panel and
+        ``q`` at the far end; and ``v`` at the far end (``a`` ascending, ``b`` descending).
+        With ``cumulative``, also the integral of ``v^2 |tanh z|`` from ``a`` to each node
+        and to ``b`` (``(k, order + 1)``, interpolant accuracy), for a first landing guess.
+        """
+        half = 0.5 * (b - a)
+        z = (0.5 * (a + b))[:, None] + half[:, None] * self.x[None, :]
+        cz = np.cosh(z)
+        if self.closed:
+            cc = c[:, None]
+            lo, hi = (z, b[:, None]) if from_top else (a[:, None], z)
+            partial = self.power_integral(cc, lo, hi)
+            total = self.power_integral(c, a, b)
+        else:
+            f = (c[:, None] * cz) ** self.p
+            left = (f @ self.cum.T) * half[:, None]  # int_a^z
+            total = (f @ self.w) * half
+            partial = total[:, None] - left if from_top else left
+        pb = self.p * self.beta
+        q = q_ref[:, None] + pb * partial
+        v = c[:, None] * cz * self.inverse_root(q)
+        v2 = v * v
+        wh = self.w[None, :] * half[:, None]
+        sums = np.empty((5, len(a)))
+        sums[0] = (v2 * wh).sum(axis=1)
+        sums[1] = (v * wh).sum(axis=1)
+        sums[2] = (v2 / cz * wh).sum(axis=1)
+        dy = v2 * np.abs(np.tanh(z))
+        sums[3] = (dy * wh).sum(axis=1)
+        sums[4] = q_ref + pb * total
+        far = a if from_top else b
+        v_far = c * np.cosh(far) * self.inverse_root(sums[4])
+        if not cumulative:
+            return sums, v_far
+        cum = self.cum if not self.closed else cumulative_matrix(self.order)
+        drop_nodes = np.concatenate([(dy @ cum.T) * half[:, None], sums[3][:, None]], axis=1)
+        return sums, v_far, drop_nodes
+
+
+def _ascent(med: _Medium, c: np.ndarray, z0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """March from ``z0`` down to 0; returns the four integrals ``(4, k)`` and ``q(0)``."""
+    k = len(z0)
+    acc = np.zeros((4, k))
+    q = np.ones(k)
+    top = z0.copy()
+    width = np.minimum(MAX_WIDTH, 1.0 / (med.p * med.beta))
+    width = np.full(k, width)
+    active = np.arange(k)
+    for _ in range(MAX_PANELS):
+        if active.size == 0:
+            return acc, q
+        b = top[active]
+        a = np.maximum(b - width[active], 0.0)
+        sums, _ = med.panel(c[active], a, b, q[active], from_top=True)
+        acc[:, active] += sums[:4]
+        q[active] = sums[4]
+        top[active] = a
+        width[active] = np.minimum(2.0 * width[active], MAX_WIDTH)
+        active = active[a > 0.0]
+    raise RuntimeError("ascent did not reach the apex: parameters outside the method's range")
+
+
+def _land(
+    med: _Medium,
+    c: np.ndarray,
+    a: np.ndarray,
+    b: np.ndarray,
+    q_a: np.ndarray,
+    remaining: np.ndarray,
+    drop_nodes: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Solve ``int_a^z v^2 tanh = remaining`` for ``z`` in ``[a, b]``.
+
+    The first guess comes from the cumulative integral at the panel's nodes
+    (``drop_nodes``, linear between nodes).  Safeguarded Newton steps follow, each integrating
+    ``[a, z]`` afresh with the panel rule, so the root keeps relative precision however small
+    ``z - a`` is.  Returns ``z``, the integrals ``(5, k)`` over ``[a, z]`` and the speed at z.
+    """
+    half = 0.5 * (b - a)
+    nodes = np.concatenate(
+        [a[:, None], 0.5 * (a + b)[:, None] + half[:, None] * med.x[None, :], b[:, None]], axis=1
+    )
+    cumul = np.concatenate([np.zeros((len(a), 1)), drop_nodes], axis=1)
+    j = np.clip((cumul < remaining[:, None]).sum(axis=1) - 1, 0, nodes.shape[1] - 2)
+    rows = np.arange(len(a))
+    lo, hi = nodes[rows, j], nodes[rows, j + 1]
+    c_lo, c_hi = cumul[rows, j], cumul[rows, j + 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.clip(np.where(c_hi > c_lo, (remaining - c_lo) / (c_hi - c_lo), 0.5), 0, 1)
+    z = lo + (hi - lo) * frac
+    lo, hi = a.copy(), b.copy()
+    z_out = z.copy()
+    sums_out = np.empty((5, len(a)))
+    v_out = np.empty(len(a))
+    todo = np.arange(len(a))
+    for _ in range(NEWTON_STEPS):
+        zt = z[todo]
+        sums, v_z = med.panel(c[todo], a[todo], zt, q_a[todo], from_top=False)
+        resid = sums[3] - remaining[todo]
+        slope = v_z * v_z * np.tanh(zt)
+        lo[todo] = np.where(resid < 0, zt, lo[todo])
+        hi[todo] = np.where(resid > 0, zt, hi[todo])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = zt - np.where(slope > 0, resid / slope, np.inf)
+        inside = (newton > lo[todo]) & (newton < hi[todo])
+        z_new = np.where(inside, newton, 0.5 * (lo[todo] + hi[todo]))
+        # Converged: the step is at rounding level.  The integrals at zt are then final.
+        done = np.abs(z_new - zt) <= 8 * np.finfo(float).eps * np.abs(zt)
+        fin = todo[done]
+        z_out[fin] = zt[done]
+        sums_out[:, fin] = sums[:, done]
+        v_out[fin] = v_z[done]
+        z[todo] = z_new
+        todo = todo[~done]
+        if todo.size == 0:
+            return z_out, sums_out, v_out
+    raise RuntimeError("landing root did not converge")  # pragma: no cover
+
+
+def hodograph_flight(theta: np.ndarray, beta: float, p: float) -> Flight:
+    """Flight quantities for drag ``beta |v|^(p-1) v`` (``beta > 0``, ``0 < theta < pi/2``).
+
+    Parameters
+    ----------
+    theta : numpy.ndarray
+        Launch angles, radians, strictly between 0 and ``pi/2``.
+    beta : float
+        Drag number ``n v0^p / g > 0``.
+    p : float
+        Velocity exponent ``> 0``.
+
+    Returns
+    -------
+    Flight
+        Dimensionless quantities (``v0 = g = 1``); see the module docstring for the method
+        and its accuracy.
+    """
+    med = _Medium(float(beta), float(p))
+    theta = np.asarray(theta, dtype=float)
+    c = np.cos(theta)
+    z0 = np.arcsinh(np.tan(theta))
+    k = len(theta)
+
+    up, q_apex = _ascent(med, c, z0)
+    height = up[3]
+    out = Flight.empty(k)
+    total = up[:3].copy()  # arc length, time, range so far
+    drop = np.zeros(k)
+    q = q_apex.copy()
+    start = np.zeros(k)
+    # First descent panel mirrors the scale of the ascent near the apex.
+    width = np.minimum(MAX_WIDTH, np.maximum(z0, 1e-300))
+    v_terminal = med.beta ** (-1.0 / med.p)
+    tail_width = MAX_WIDTH * max(1.0, 1.0 / med.p)
+    active = np.arange(k)
+    for _ in range(MAX_PANELS):
+        if active.size == 0:
+            break
+        ca, a, qa = c[active], start[active], q[active]
+        b = a + width[active]
+        sums, v_b, drop_nodes = med.panel(ca, a, b, qa, from_top=False, cumulative=True)
+        lands = drop[active] + sums[3] >= height[active]
+        if lands.any():
+            idx = active[lands]
+            z_f, part, v_f = _land(
+                med,
+                ca[lands],
+                a[lands],
+                b[lands],
+                qa[lands],
+                height[idx] - drop[idx],
+                drop_nodes[lands],
+            )
+            _finish(out, idx, total[:, idx] + part[:3], height[idx], v_f, z_f)
+        go = ~lands
+        idx = active[go]
+        total[:, idx] += sums[:3, go]
+        drop[idx] += sums[3, go]
+        q[idx] = sums[4, go]
+        start[idx] = b[go]
+        terminal = (b[go] >= TAIL_Z) & (np.abs(v_b[go] / v_terminal - 1.0) <= TERMINAL_RTOL * 8)
+        if terminal.any():
+            tdx = idx[terminal]
+            _tail(out, tdx, total[:, tdx], height[tdx], drop[tdx], start[tdx], v_terminal)
+            idx = idx[~terminal]
+        grow = np.where(start[idx] >= TAIL_Z, tail_width, MAX_WIDTH)
+        width[idx] = np.minimum(2.0 * width[idx], grow)
+        active = idx
+    else:
+        raise RuntimeError("descent did not land: parameters outside the method's range")
+    out.max_height[:] = height
+    return out
+
+
+def gudermannian(z: np.ndarray) -> np.ndarray:
+    """``gd(z) = atan(sinh z) = 2 atan(tanh(z/2))``: the direction angle for a given ``z``."""
+    return 2.0 * np.arctan(np.tanh(0.5 * z))
+
+
+def _finish(
+    out: Flight, idx: np.ndarray, totals: np.ndarray, height: np.ndarray, v_f, z_f
+) -> None:
+    out.arc_length[idx] = totals[0]
+    out.flight_time[idx] = totals[1]
+    out.range[idx] = totals[2]
+    out.impact_speed[idx] = v_f
+    out.impact_angle[idx] = gudermannian(z_f)
+
+
+def _tail(out, idx, totals, height, drop, z_c, v_t) -> None:
+    """Finish a fall at the terminal speed ``v_t`` with ``tanh z = 1``: straight-line in z."""
+    rest = height - drop
+    dz = rest / (v_t * v_t)
+    z_f = z_c + dz
+    # int sech z dz from z_c to z_f = 2 (atan e^{-z_c} - atan e^{-z_f})
+    sech_int = 2.0 * (np.arctan(np.exp(-z_c)) - np.arctan(np.exp(-z_f)))
+    out.arc_length[idx] = totals[0] + rest
+    out.flight_time[idx] = totals[1] + dz * v_t
+    out.range[idx] = totals[2] + v_t * v_t * sech_int
+    out.impact_speed[idx] = v_t
+    out.impact_angle[idx] = gudermannian(z_f)

@@ -1,24 +1,71 @@
-"""Writing tables atomically: a file appears under its final name only when complete."""
+"""Writing files atomically: a file appears under its final name only when complete.
+
+Every writer here puts its bytes in a temporary file in the final file's folder (a hidden name,
+``.<name>.<random>.tmp``, that no dataset reader picks up) and renames it onto the final name
+only once complete.  An interrupted or failed write therefore never leaves a truncated file
+under the final name, and the rename is atomic on POSIX file systems.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import json
 import os
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
+if TYPE_CHECKING:  # pragma: no cover - imported lazily: a sweep job must start lean
+    import pandas as pd
 
 
 def atomic_path(final: str | os.PathLike[str]) -> tuple[Path, Path]:
-    """Return ``(final, temporary)``: a unique temporary name in the final file's folder."""
+    """Return ``(final, temporary)``: a unique temporary name in the final file's folder.
+
+    The temporary name keeps the final suffix in front of ``.tmp`` only as text, so writers
+    that infer a format from the suffix must be told the format explicitly.
+    """
     final = Path(final)
     final.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.", suffix=".tmp", dir=final.parent)
     os.close(fd)
     return final, Path(tmp)
+
+
+@contextlib.contextmanager
+def atomic_output(final: str | os.PathLike[str]) -> Iterator[Path]:
+    """Context manager: yield a temporary path, rename it onto ``final`` on success.
+
+    On any exception (including ``KeyboardInterrupt`` and the ``SystemExit`` that
+    :func:`exit_on_sigterm` raises) the temporary file is removed and ``final`` is untouched.
+
+    Examples
+    --------
+    >>> with atomic_output("out.bin") as tmp:  # doctest: +SKIP
+    ...     tmp.write_bytes(b"data")
+    """
+    target, tmp = atomic_path(final)
+    try:
+        yield tmp
+        os.replace(tmp, target)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def exit_on_sigterm() -> None:
+    """Turn SIGTERM into ``SystemExit(143)`` so that ``finally`` blocks remove temporary files.
+
+    Python's default SIGTERM action ends the process without unwinding; scripts of the
+    pipeline call this first so that an interrupted job cleans up after itself.
+    """
+    import signal
+    import sys
+
+    def _raise(signum: int, _frame: object) -> None:
+        sys.exit(128 + signum)
+
+    signal.signal(signal.SIGTERM, _raise)
 
 
 def write_table(
@@ -28,25 +75,68 @@ def write_table(
 ) -> Path:
     """Write ``frame`` to Parquet (``.parquet``) or CSV (``.csv``), atomically.
 
-    The data go to a temporary file in the same folder, which is renamed onto ``path`` only
-    once complete, so an interrupted write never leaves a truncated file under the final name.
     Parquet files carry ``metadata`` (str -> str) in their schema and no timestamps, so the
-    same table gives the same bytes.
+    same table gives the same bytes.  CSV floats are written in their shortest round-trip form
+    (``60.3``, not ``60.299999999999997``), so reading the CSV back gives the same floats.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The table; its index is not written.
+    path : path
+        Destination; the suffix chooses the format.
+    metadata : mapping of str to str, optional
+        Added to the Parquet schema metadata (ignored for CSV).
+
+    Returns
+    -------
+    pathlib.Path
+        The final path.
     """
-    final, tmp = atomic_path(path)
-    try:
+    final = Path(path)
+    if final.suffix not in (".parquet", ".csv"):
+        raise ValueError(f"output must end in .parquet or .csv, got {str(path)!r}")
+    with atomic_output(final) as tmp:
         if final.suffix == ".parquet":
+            import pyarrow as pa
+
             table = pa.Table.from_pandas(frame, preserve_index=False)
-            if metadata:
-                merged = {**(table.schema.metadata or {})}
-                merged.update({k.encode(): v.encode() for k, v in metadata.items()})
-                table = table.replace_schema_metadata(merged)
-            pq.write_table(table, tmp, compression="zstd")
-        elif final.suffix == ".csv":
-            frame.to_csv(tmp, index=False, float_format="%.17g", lineterminator="\n")
+            write_arrow(table, tmp, metadata)
         else:
-            raise ValueError(f"output must end in .parquet or .csv, got {str(path)!r}")
-        os.replace(tmp, final)
-    finally:
-        tmp.unlink(missing_ok=True)
+            frame.to_csv(tmp, index=False, lineterminator="\n")
     return final
+
+
+def write_arrow(table: Any, path: Path, metadata: Mapping[str, str] | None = None) -> None:
+    """Write a :class:`pyarrow.Table` to Parquet at ``path`` (not atomic on its own).
+
+    Compression is zstd; ``metadata`` is merged into the schema metadata.
+    """
+    import pyarrow.parquet as pq
+
+    if metadata:
+        merged = {**(table.schema.metadata or {})}
+        merged.update({k.encode(): v.encode() for k, v in metadata.items()})
+        table = table.replace_schema_metadata(merged)
+    pq.write_table(table, path, compression="zstd")
+
+
+def write_parquet(
+    table: Any, path: str | os.PathLike[str], metadata: Mapping[str, str] | None = None
+) -> Path:
+    """Write a :class:`pyarrow.Table` to Parquet atomically; see :func:`write_table`."""
+    with atomic_output(path) as tmp:
+        write_arrow(table, tmp, metadata)
+    return Path(path)
+
+
+def write_text(text: str, path: str | os.PathLike[str]) -> Path:
+    """Write UTF-8 text with ``\\n`` line ends, atomically."""
+    with atomic_output(path) as tmp:
+        tmp.write_bytes(text.encode("utf-8"))
+    return Path(path)
+
+
+def write_json(data: Any, path: str | os.PathLike[str]) -> Path:
+    """Write ``data`` as JSON (sorted keys, floats in shortest round-trip form), atomically."""
+    return write_text(json.dumps(data, indent=2, sort_keys=True, allow_nan=True) + "\n", path)

@@ -1,0 +1,201 @@
+"""Polynomial fits of arc length against launch angle: the paper's "reverse engineering".
+
+The paper fits ``L(theta) = a + b theta + c theta^2 + d theta^3`` (theta in radians) to its
+sweep and sets ``dL/dtheta = 0`` to find 56.73 degrees.  Here the least-squares fit is done in a
+well-conditioned basis (:meth:`numpy.polynomial.Polynomial.fit` maps the angles onto
+``[-1, 1]``) and then converted to the paper's monomial form.  The maximising angle is found
+from the roots of the derivative in the mapped basis, then polished by Newton steps on the
+derivative, and must be a maximum inside the swept range.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.polynomial import Polynomial
+from numpy.typing import ArrayLike
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
+
+    from arcmax.study import GridPoint
+
+# A derivative root counts as real when its imaginary part is below this, relative to the
+# width of the swept range (companion-matrix roots of a real root carry ~1e-12 noise).
+_REAL_ROOT_RTOL = 1e-7
+# Newton steps that polish a root of the derivative; each squares the relative error.
+_NEWTON_STEPS = 3
+
+
+@dataclass(frozen=True)
+class PolynomialFit:
+    """A least-squares polynomial fit of arc length against launch angle.
+
+    Attributes
+    ----------
+    degree : int
+        Polynomial degree.
+    coefficients : tuple of float
+        Monomial coefficients ``(a, b, c, ...)`` of ``a + b theta + c theta^2 + ...``, theta in
+        radians, arc length in metres.
+    rms_residual : float
+        Root-mean-square residual, m.
+    r_squared : float
+        Coefficient of determination.
+    theta_max_rad : float
+        The maximising angle of the polynomial inside the swept range, rad (NaN if none).
+    arc_length_max : float
+        The polynomial's value there, m (NaN if none).
+    series : numpy.polynomial.Polynomial
+        The fitted series in its well-conditioned (mapped) basis.
+    """
+
+    degree: int
+    coefficients: tuple[float, ...]
+    rms_residual: float
+    r_squared: float
+    theta_max_rad: float
+    arc_length_max: float
+    series: Polynomial
+
+    @property
+    def theta_max_deg(self) -> float:
+        """The maximising angle, degrees."""
+        return float(np.degrees(self.theta_max_rad))
+
+    def __call__(self, theta_rad: ArrayLike) -> np.ndarray:
+        """Evaluate the fitted polynomial at ``theta_rad``."""
+        return self.series(np.asarray(theta_rad, dtype=float))
+
+
+def _maximum_inside(series: Polynomial, lo: float, hi: float) -> tuple[float, float]:
+    """The stationary point of ``series`` that is the largest maximum inside ``[lo, hi]``."""
+    slope, curvature = series.deriv(), series.deriv(2)
+    width = hi - lo
+    best = (float("nan"), -np.inf)
+    for root in np.atleast_1d(slope.roots()):
+        if abs(root.imag) > _REAL_ROOT_RTOL * width:
+            continue
+        x = float(root.real)
+        for _ in range(_NEWTON_STEPS):
+            c = curvature(x)
+            if c == 0.0:
+                break
+            x -= slope(x) / c
+        if lo <= x <= hi and curvature(x) < 0.0 and series(x) > best[1]:
+            best = (x, float(series(x)))
+    return (best[0], best[1]) if np.isfinite(best[1]) else (float("nan"), float("nan"))
+
+
+def fit_polynomial(theta_rad: ArrayLike, arc_length: ArrayLike, degree: int) -> PolynomialFit:
+    """Fit a polynomial of ``degree`` to arc length against launch angle.
+
+    Parameters
+    ----------
+    theta_rad : array_like
+        Launch angles, rad.
+    arc_length : array_like
+        Arc lengths, m, one per angle.
+    degree : int
+        Polynomial degree, ``1 <= degree < len(theta_rad)``.
+
+    Returns
+    -------
+    PolynomialFit
+
+    Raises
+    ------
+    ValueError
+        If the degree is not below the number of angles, or the inputs do not match.
+
+    Notes
+    -----
+    The fit is :meth:`numpy.polynomial.Polynomial.fit` (least squares on angles mapped to
+    ``[-1, 1]``, condition number O(1) to O(10^3) for degree <= 8) followed by
+    :meth:`~numpy.polynomial.Polynomial.convert` to the monomial basis; the monomial
+    coefficients are reported, never used to evaluate.
+    """
+    x = np.asarray(theta_rad, dtype=np.float64)
+    y = np.asarray(arc_length, dtype=np.float64)
+    if x.shape != y.shape or x.ndim != 1:
+        raise ValueError(
+            f"theta_rad and arc_length must be 1-D of one length, got {x.shape}, {y.shape}"
+        )
+    if isinstance(degree, bool) or not isinstance(degree, int | np.integer) or degree < 1:
+        raise ValueError(f"degree must be an integer >= 1, got {degree!r}")
+    if degree >= x.size:
+        raise ValueError(f"degree must be below the number of angles ({x.size}), got {degree!r}")
+    series = Polynomial.fit(x, y, int(degree))
+    monomial = series.convert()
+    coefficients = np.zeros(degree + 1)
+    coefficients[: monomial.coef.size] = monomial.coef
+    residual = y - series(x)
+    ss_res = float(residual @ residual)
+    ss_tot = float(((y - y.mean()) ** 2).sum())
+    theta_max, arc_max = _maximum_inside(series, float(x.min()), float(x.max()))
+    return PolynomialFit(
+        degree=int(degree),
+        coefficients=tuple(float(c) for c in coefficients),
+        rms_residual=float(np.sqrt(ss_res / x.size)),
+        r_squared=1.0 - ss_res / ss_tot if ss_tot > 0 else float("nan"),
+        theta_max_rad=theta_max,
+        arc_length_max=arc_max,
+        series=series,
+    )
+
+
+def fit_table(
+    points: Sequence[GridPoint],
+    g: float,
+    sweeps: Sequence[pd.DataFrame],
+    optima: Sequence[Mapping[str, Any]],
+    degrees: Sequence[int],
+) -> pd.DataFrame:
+    """Fit every sweep with every degree: one row per (grid point, degree).
+
+    Columns: ``model, n, v0, g, p, beta, degree``, the monomial coefficients ``coef_0`` ..
+    ``coef_<max degree>`` (``coef_k`` multiplies ``theta^k``, theta in rad; NaN above the
+    row's degree), ``rms_residual`` (m), ``r_squared``, ``fit_theta_max_deg``,
+    ``fit_arc_length_max`` (m), the refined ``theta_max_deg`` and
+    ``fit_theta_max_error_deg`` (fit minus refined).
+    """
+    import pandas as pd
+
+    top = max(degrees)
+    rows = []
+    for point, frame, best in zip(points, sweeps, optima, strict=True):
+        for degree in degrees:
+            fit = fit_polynomial(frame["theta_rad"], frame["arc_length"], degree)
+            row: dict[str, Any] = {
+                "model": point.model,
+                "n": point.n,
+                "v0": point.v0,
+                "g": g,
+                "p": point.p,
+                "beta": point.beta(g),
+                "degree": degree,
+            }
+            for k in range(top + 1):
+                row[f"coef_{k}"] = fit.coefficients[k] if k <= degree else float("nan")
+            refined = float(best["theta_max_deg"])
+            row.update(
+                {
+                    "rms_residual": fit.rms_residual,
+                    "r_squared": fit.r_squared,
+                    "fit_theta_max_deg": fit.theta_max_deg,
+                    "fit_arc_length_max": fit.arc_length_max,
+                    "theta_max_deg": refined,
+                    "fit_theta_max_error_deg": fit.theta_max_deg - refined,
+                }
+            )
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def coefficients_of(fits: pd.DataFrame, degree: int) -> np.ndarray:
+    """The monomial coefficients of a row of :func:`fit_table` (first row of ``degree``)."""
+    row = fits.loc[fits["degree"] == degree].iloc[0]
+    return np.array([row[f"coef_{k}"] for k in range(degree + 1)], dtype=float)

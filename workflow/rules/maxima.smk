@@ -1,0 +1,26 @@
+rule collect_maxima:
+    input:
+        sweeps=get_sweeps,
+        optima=get_optima,
+    output:
+        parquet="results/{study}/maxima.parquet",
+        csv=report(
+            "results/{study}/maxima.csv",
+            caption="../report/maxima.rst",
+            category="Tables",
+            labels={"table": "maxima"},
+        ),
+    log:
+        "logs/{study}/collect_maxima.log",
+    conda:
+        "../envs/arcmax.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        points=get_points,
+        degrees=get_fit_degrees,
+        g=STUDY.g,
+    script:
+        "../scripts/collect_maxima.py"

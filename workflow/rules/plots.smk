@@ -1,0 +1,59 @@
+rule plot_trajectories:
+    output:
+        png=get_report_figures("plot_trajectories"),
+        pdf=get_pdf_figures("plot_trajectories"),
+    log:
+        "logs/{study}/plot_trajectories.log",
+    conda:
+        "../envs/arcmax.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        media=get_media,
+        g=STUDY.g,
+        angles_deg=list(STUDY.trajectory_angles_deg),
+    script:
+        "../scripts/plot_trajectories.py"
+
+
+rule plot_arc_lengths:
+    input:
+        sweeps=get_media_sweeps,
+        optima=get_media_optima,
+    output:
+        png=get_report_figures("plot_arc_lengths"),
+        pdf=get_pdf_figures("plot_arc_lengths"),
+    log:
+        "logs/{study}/plot_arc_lengths.log",
+    conda:
+        "../envs/arcmax.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        media=get_media,
+        g=STUDY.g,
+        degrees=get_fit_degrees,
+    script:
+        "../scripts/plot_arc_lengths.py"
+
+
+rule plot_summary:
+    input:
+        maxima="results/{study}/maxima.parquet",
+    output:
+        png=get_report_figures("plot_summary"),
+        pdf=get_pdf_figures("plot_summary"),
+    log:
+        "logs/{study}/plot_summary.log",
+    conda:
+        "../envs/arcmax.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/plot_summary.py"

@@ -1,0 +1,29 @@
+"""Fit polynomials of the configured degrees to every sweep."""
+
+import sys
+
+
+def main(smk) -> None:
+    """Run the job described by the ``snakemake`` object ``smk``."""
+    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+
+    from arcmax.io import exit_on_sigterm
+
+    exit_on_sigterm()
+
+    from arcmax.datasets import read_optimum, read_sweep
+    from arcmax.fit import fit_table
+    from arcmax.io import write_table
+    from arcmax.study import make_point
+
+    points = [make_point(**pt) for pt in smk.params.points]
+    sweeps = [read_sweep(path)[0] for path in smk.input.sweeps]
+    optima = [read_optimum(path) for path in smk.input.optima]
+    fits = fit_table(points, smk.params.g, sweeps, optima, smk.params.degrees)
+    write_table(fits, smk.output.parquet)
+    write_table(fits, smk.output.csv)
+    print(f"fitted {len(points)} sweeps with degrees {smk.params.degrees}")
+
+
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821

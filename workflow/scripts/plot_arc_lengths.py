@@ -1,0 +1,27 @@
+"""Figures 5-7 and 9: arc length against launch angle, and the polynomial fits."""
+
+import sys
+
+
+def main(smk) -> None:
+    """Run the job described by the ``snakemake`` object ``smk``."""
+    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+
+    from arcmax.io import exit_on_sigterm
+
+    exit_on_sigterm()
+
+    from arcmax.datasets import read_optimum, read_sweep
+    from arcmax.plots import arc_length_figures, save_all
+    from arcmax.study import make_point
+
+    media = [make_point(**pt) for pt in smk.params.media]
+    sweeps = [read_sweep(path)[0] for path in smk.input.sweeps]
+    optima = [read_optimum(path) for path in smk.input.optima]
+    figures = arc_length_figures(media, smk.params.g, sweeps, optima, smk.params.degrees)
+    save_all(figures, [*smk.output.png, *smk.output.pdf])
+    print(f"wrote {len(figures)} figures")
+
+
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821

@@ -277,7 +277,7 @@ def caption_name(stem: str) -> str:
     """The caption file (in ``workflow/report/``) of a figure stem."""
     if stem.startswith("fig"):
         return stem.split("_", 1)[0] + ".rst"
-    return stem.split("_p", 1)[0] + ".rst"  # trajectories_power_p1.5 -> trajectories_power.rst
+    return stem.rsplit("_p", 1)[0] + ".rst"  # trajectories_power_p1.5 -> trajectories_power.rst
 
 
 def arc_length_figure_stem(point: GridPoint) -> str:
@@ -409,8 +409,9 @@ def _grid_points(grid: Mapping[str, Any], g: float) -> list[GridPoint]:
         if model == "power":
             ps = grid.get("p")
             if not ps:
+                shown = "is missing" if ps is None else f"= {ps!r}"
                 raise ConfigError(
-                    f"grid.p = {ps!r}: model 'power' needs at least one exponent p > 0"
+                    f"grid.p {shown}: model 'power' needs at least one exponent p > 0"
                 )
         else:
             ps = [MODEL_EXPONENTS[model]]

@@ -12,6 +12,7 @@ rule collect_maxima:
         ),
     log:
         "logs/{study}/collect_maxima.log",
+    priority: 2
     conda:
         "../envs/arcmax.yaml"
     threads: 1

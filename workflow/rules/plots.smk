@@ -49,6 +49,7 @@ rule plot_summary:
         pdf=get_pdf_figures("plot_summary"),
     log:
         "logs/{study}/plot_summary.log",
+    priority: 2
     conda:
         "../envs/arcmax.yaml"
     threads: 1

@@ -4,6 +4,7 @@ rule sweep_angles:
         optimum="results/{study}/optima/model={model}/n={n}/v0={v0}/p={p}/optimum.json",
     log:
         "logs/{study}/sweep_angles/model={model}/n={n}/v0={v0}/p={p}.log",
+    priority: 3
     conda:
         "../envs/arcmax.yaml"
     threads: 1

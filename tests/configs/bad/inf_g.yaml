@@ -1,0 +1,2 @@
+# Bad config: Infinite g.  Merged onto config/config.yaml; must stop the run.
+g: .inf

@@ -1,0 +1,2 @@
+# Bad config: A string for g.  Merged onto config/config.yaml; must stop the run.
+g: one

@@ -1,0 +1,2 @@
+# Bad config: An empty study name.  Merged onto config/config.yaml; must stop the run.
+study: ''

@@ -1,0 +1,2 @@
+# Bad config: A study name with '..'.  Merged onto config/config.yaml; must stop the run.
+study: ../x

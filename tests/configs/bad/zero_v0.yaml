@@ -1,0 +1,3 @@
+# Bad config: v0 = 0.  Merged onto config/config.yaml; must stop the run.
+grid:
+  v0: [0.0]

@@ -1,0 +1,283 @@
+"""End to end: the workflow on a small study, its files, columns and numbers.
+
+The study (tests/configs/small.yaml) sweeps the paper's angle grid, 1.8 to 81 degrees by 0.9,
+for vacuum, linear, quadratic and power (p = 1.5) drag at n = v0 = g = 1.
+Published values (kind 2) are the paper's: vacuum 56.4658 degrees (its 56.46, to the engine's
+precision), linear 60.2995 refined and 60.30 on the grid, the cubic's 56.73 degrees.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyarrow.dataset as ds
+import pyarrow.parquet as pq
+import pytest
+from workflow_fixtures import SMALL_CONFIG
+from workflow_helpers import REPO, run_snakemake
+
+from arcmax.api import SWEEP_COLUMNS
+from arcmax.datasets import MAXIMA_COLUMNS, read_sweeps
+from arcmax.engine import METHODS
+
+POINTS = [
+    ("vacuum", "0.0", "1.0", "0.0"),
+    ("linear", "1.0", "1.0", "1.0"),
+    ("quadratic", "1.0", "1.0", "2.0"),
+    ("power", "1.0", "1.0", "1.5"),
+]
+FIGURES = [
+    "fig2_trajectories_linear",
+    "fig3_trajectories_quadratic",
+    "trajectories_power_p1.5",
+    "fig4_trajectories_side_by_side",
+    "fig5_arc_length_linear",
+    "fig6_arc_length_quadratic",
+    "arc_length_power_p1.5",
+    "fig7_arc_length_together",
+    "fig8_theta_max_vs_exponent",
+    "fig9_fits",
+    "fig10_theta_max_vs_beta",
+]
+
+
+def _partition(model: str, n: str, v0: str, p: str) -> str:
+    return f"model={model}/n={n}/v0={v0}/p={p}"
+
+
+def test_every_output_exists(small_results: Path) -> None:
+    for point in POINTS:
+        assert (small_results / "sweeps" / _partition(*point) / "sweep.parquet").is_file()
+        assert (small_results / "optima" / _partition(*point) / "optimum.json").is_file()
+    for name in ("fits/fits.parquet", "fits/fits.csv", "maxima.parquet", "maxima.csv"):
+        assert (small_results / name).is_file()
+    for stem in FIGURES:
+        for ext in ("png", "pdf"):
+            path = small_results / "figures" / f"{stem}.{ext}"
+            assert path.is_file() and path.stat().st_size > 5000, path
+    assert (small_results.parent / "small.tar.gz").is_file()
+    # Nothing else: no stray temporary files, exactly one file per declared output.
+    sweeps = sorted(p.relative_to(small_results) for p in small_results.rglob("*") if p.is_file())
+    assert len(sweeps) == 2 * len(POINTS) + 4 + 2 * len(FIGURES)
+
+
+def test_every_rule_logged(small_run: Path) -> None:
+    logs = small_run / "logs" / "small"
+    for rule in (
+        "fit_polynomials",
+        "collect_maxima",
+        "plot_trajectories",
+        "plot_arc_lengths",
+        "plot_summary",
+        "build_archive",
+    ):
+        assert (logs / f"{rule}.log").is_file()
+    assert len(list((logs / "sweep_angles").rglob("*.log"))) == len(POINTS)
+
+
+def test_maxima_columns_and_paper_numbers(small_results: Path) -> None:
+    """Kind 2: the paper's maximising angles, from the maxima table."""
+    maxima = pd.read_parquet(small_results / "maxima.parquet")
+    assert list(maxima.columns) == [
+        *MAXIMA_COLUMNS,
+        "fit_d3_theta_max_deg",
+        "fit_d5_theta_max_deg",
+        "fit_d8_theta_max_deg",
+    ]
+    assert len(maxima) == len(POINTS)
+    rows = maxima.set_index(["model", "v0"])
+    vacuum = rows.loc[("vacuum", 1.0)]
+    assert round(vacuum["theta_max_deg"], 4) == 56.4658
+    assert vacuum["n"] == 0.0 and vacuum["p"] == 0.0 and vacuum["beta"] == 0.0
+    linear = rows.loc[("linear", 1.0)]
+    assert round(linear["theta_max_deg"], 4) == 60.2995
+    assert f"{linear['grid_theta_max_deg']:.2f}" == "60.30"
+    assert round(linear["grid_arc_length_max"], 6) == 0.646849
+    assert round(linear["fit_d3_theta_max_deg"], 2) == 56.73
+    # The grid maximum is within half a step of the refined one, whose arc length is larger;
+    # at the paper's beta = 1 the degree-8 fit agrees with it to 0.01 degrees.
+    for row in maxima.itertuples():
+        assert abs(row.grid_theta_max_deg - row.theta_max_deg) <= 0.45 + 1e-9
+        assert row.arc_length_max >= row.grid_arc_length_max
+        if row.beta <= 1.0:
+            assert abs(row.fit_d8_theta_max_deg - row.theta_max_deg) < 0.01
+    # Scaling law: theta* depends on beta alone (vacuum: on nothing).
+    vac = maxima[maxima["model"] == "vacuum"]["theta_max_deg"]
+    assert vac.max() - vac.min() < 1e-9
+
+
+def test_csv_matches_parquet_exactly(small_results: Path) -> None:
+    """CSV floats are written in round-trip form: reading the CSV gives the same numbers."""
+    for name in ("maxima", "fits/fits"):
+        from_csv = pd.read_csv(small_results / f"{name}.csv")
+        from_parquet = pd.read_parquet(small_results / f"{name}.parquet")
+        pd.testing.assert_frame_equal(from_csv, from_parquet, check_exact=True)
+    text = (small_results / "maxima.csv").read_text()
+    assert ",60.3," in text and "0.30000000000000004" not in text
+
+
+def test_fits_table(small_results: Path) -> None:
+    fits = pd.read_parquet(small_results / "fits" / "fits.parquet")
+    assert len(fits) == 3 * len(POINTS)
+    for col in (
+        "degree",
+        "coef_0",
+        "coef_8",
+        "rms_residual",
+        "r_squared",
+        "fit_theta_max_deg",
+        "theta_max_deg",
+        "fit_theta_max_error_deg",
+    ):
+        assert col in fits.columns
+    cubic = fits[(fits["model"] == "linear") & (fits["v0"] == 1.0) & (fits["degree"] == 3)].iloc[0]
+    assert round(cubic["coef_2"], 5) == -1.43487  # the paper's c
+    assert np.isnan(cubic["coef_4"])
+    np.testing.assert_allclose(
+        cubic[["coef_0", "coef_1", "coef_2", "coef_3"]].to_numpy(float),
+        [0.0267165336, 1.6446743988, -1.4348697885, 0.4069049995],
+        atol=1e-9,
+    )
+    assert (fits.groupby("degree")["rms_residual"].max().sort_index().diff().dropna() < 0).all()
+    assert (fits["r_squared"] > 0.99).all()
+
+
+def test_sweep_schema_metadata(small_results: Path) -> None:
+    """Each sweep records version, grid point, g, method and accuracy, and no timestamps."""
+    import arcmax
+
+    for model, n, v0, p in POINTS:
+        path = small_results / "sweeps" / _partition(model, n, v0, p) / "sweep.parquet"
+        schema = pq.read_schema(path)
+        assert schema.names == list(SWEEP_COLUMNS)
+        meta = {k.decode(): v.decode() for k, v in schema.metadata.items()}
+        assert meta["arcmax.version"] == arcmax.__version__
+        assert (meta["arcmax.model"], meta["arcmax.n"], meta["arcmax.v0"], meta["arcmax.p"]) == (
+            model,
+            n,
+            v0,
+            p,
+        )
+        assert meta["arcmax.g"] == "1.0"
+        method, accuracy = METHODS[model]
+        assert meta["arcmax.method"] == method
+        assert float(meta["arcmax.stated_relative_accuracy"]) == accuracy
+        assert not any("time" in k or "date" in k for k in meta), meta.keys()
+        table = pq.read_table(path)
+        assert table.num_rows == 89
+        assert table.column("theta_deg").to_pylist()[65] == 60.3
+
+
+def test_read_sweeps_with_pandas_pyarrow_and_duckdb(small_results: Path) -> None:
+    """The sweeps folder is one table for pandas, pyarrow.dataset and DuckDB (Hive layout)."""
+    import duckdb
+
+    folder = small_results / "sweeps"
+    keys = ["model", "n", "v0", "p", "theta_deg"]
+
+    def typed(frame: pd.DataFrame) -> pd.DataFrame:
+        frame = frame.astype({"model": str, "n": float, "v0": float, "p": float})
+        return frame[[*keys, *[c for c in SWEEP_COLUMNS if c != "theta_deg"]]].sort_values(
+            keys, ignore_index=True
+        )
+
+    with_pandas = typed(pd.read_parquet(folder))
+    with_arrow = typed(
+        ds.dataset(folder, format="parquet", partitioning="hive").to_table().to_pandas()
+    )
+    with_duckdb = typed(
+        duckdb.sql(
+            f"SELECT * FROM read_parquet('{folder}/**/*.parquet', hive_partitioning = true)"
+        ).df()
+    )
+    with_helper = typed(read_sweeps(folder))
+    assert len(with_pandas) == 89 * len(POINTS)
+    for other in (with_arrow, with_duckdb, with_helper):
+        pd.testing.assert_frame_equal(with_pandas, other, check_exact=True)
+    assert set(zip(with_pandas["model"], with_pandas["p"], strict=True)) == {
+        ("vacuum", 0.0),
+        ("linear", 1.0),
+        ("quadratic", 2.0),
+        ("power", 1.5),
+    }
+    # The same numbers as the file read on its own.
+    one = pd.read_parquet(folder / _partition("linear", "1.0", "1.0", "1.0") / "sweep.parquet")
+    part = with_pandas[(with_pandas["model"] == "linear") & (with_pandas["v0"] == 1.0)]
+    np.testing.assert_array_equal(part["arc_length"].to_numpy(), one["arc_length"].to_numpy())
+
+
+def test_optimum_json(small_results: Path) -> None:
+    record = json.loads(
+        (
+            small_results / "optima" / _partition("linear", "1.0", "1.0", "1.0") / "optimum.json"
+        ).read_text()
+    )
+    assert round(record["theta_max_deg"], 4) == 60.2995
+    assert round(record["arc_length_max"], 6) == 0.646849
+    assert record["method"] == METHODS["linear"][0]
+
+
+def test_report(small_run: Path) -> None:
+    """`snakemake --report` works and holds every figure and the maxima table."""
+    done = run_snakemake(
+        small_run, "--report", "results/small/report.html", configfile=SMALL_CONFIG
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    html = (small_run / "results" / "small" / "report.html").read_text(errors="replace")
+    for stem in FIGURES:
+        assert f"{stem}.png" in html
+    assert "maxima.csv" in html
+    for caption in ("Paper's Figure 2", "Paper's Figure 9", "drag number"):
+        assert caption in html
+
+
+def test_sweep_job_starts_lean() -> None:
+    """The sweep script imports neither matplotlib nor the plotting module."""
+    script = REPO / "workflow" / "scripts" / "sweep_angles.py"
+    imported = set()
+    for node in ast.walk(ast.parse(script.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            imported.add(node.module or "")
+        elif isinstance(node, ast.Import):
+            imported.update(alias.name for alias in node.names)
+    assert imported <= {"sys", "arcmax.io", "arcmax.datasets", "arcmax.study"}, imported
+    code = (
+        "import sys, arcmax.io, arcmax.datasets, arcmax.study\n"
+        "from arcmax.study import make_point\n"
+        "from arcmax.datasets import sweep_table, optimum_record\n"
+        "pt = make_point('linear', 1.0, 1.0, None)\n"
+        "sweep_table(pt, 1.0, [10.0, 20.0]); optimum_record(pt, 1.0)\n"
+        "bad = [m for m in sys.modules if m.split('.')[0] in ('matplotlib', 'snakemake')\n"
+        "       or m == 'arcmax.plots']\n"
+        "assert not bad, bad\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+
+
+def test_every_rule_declares_threads_resources_and_log() -> None:
+    """Each rule file's rules have log, threads and resources (mem_mb, runtime)."""
+    for path in sorted((REPO / "workflow" / "rules").glob("*.smk")):
+        if path.name == "common.smk":
+            continue
+        blocks = path.read_text().split("\nrule ")
+        for block in blocks:
+            if "script:" not in block:
+                continue
+            for word in ("log:", "threads:", "resources:", "mem_mb=", "runtime="):
+                assert word in block, (path.name, block.splitlines()[0], word)
+
+
+@pytest.mark.parametrize("ext", ["png", "pdf"])
+def test_figure_metadata_is_fixed(small_results: Path, ext: str) -> None:
+    data = (small_results / "figures" / f"fig5_arc_length_linear.{ext}").read_bytes()
+    if ext == "pdf":
+        assert b"CreationDate" not in data and b"arcmax" in data
+    else:
+        assert b"arcmax" in data

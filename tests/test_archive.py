@@ -1,0 +1,198 @@
+"""Study archives (arcmax.archive): determinism, manifest, verification, unsafe members.
+
+Round trip on the session's archive (tests/configs/small.yaml): verify OK; alter one byte of a
+member in a copy, drop a member, add a member: ``arcmax verify`` names each file and exits
+non-zero.  Hand-made archives check that unsafe members are rejected without extraction.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import tarfile
+from pathlib import Path
+
+import pytest
+
+from arcmax.archive import archive_bytes, build_archive, verify_archive
+from arcmax.cli import main as cli_main
+
+
+def _members(data: bytes) -> dict[str, bytes]:
+    out = {}
+    with tarfile.open(fileobj=io.BytesIO(data), mode="r:gz") as tar:
+        for member in tar:
+            if member.isfile():
+                out[member.name] = tar.extractfile(member).read()
+    return out
+
+
+def _repack(members: dict[str, bytes], path: Path, extra: list[tarfile.TarInfo] = ()) -> Path:
+    """A plain (non-deterministic) tar.gz of ``members`` plus raw ``extra`` members."""
+    with tarfile.open(path, "w:gz") as tar:
+        for name, data in members.items():
+            info = tarfile.TarInfo(name)
+            info.size = len(data)
+            tar.addfile(info, io.BytesIO(data))
+        for info in extra:
+            tar.addfile(info, io.BytesIO(b"x" * info.size) if info.isfile() else None)
+    return path
+
+
+@pytest.fixture()
+def small_archive(small_run: Path) -> Path:
+    return small_run / "results" / "small.tar.gz"
+
+
+def test_session_archive_verifies_and_holds_everything(small_archive: Path) -> None:
+    assert verify_archive(small_archive) == []
+    assert cli_main(["verify", str(small_archive)]) == 0
+    members = _members(small_archive.read_bytes())
+    names = set(members)
+    for name in (
+        "README.md",
+        "manifest.json",
+        "config.yaml",
+        "software.json",
+        "uv.lock",
+        "maxima.parquet",
+        "maxima.csv",
+        "fits/fits.parquet",
+        "fits/fits.csv",
+        "figures/fig9_fits.png",
+        "figures/fig9_fits.pdf",
+        "sweeps/model=linear/n=1.0/v0=1.0/p=1.0/sweep.parquet",
+        "optima/model=linear/n=1.0/v0=1.0/p=1.0/optimum.json",
+    ):
+        assert f"small/{name}" in names, name
+    manifest = json.loads(members["small/manifest.json"])
+    assert set(manifest["files"]) == {n[len("small/") :] for n in names} - {"manifest.json"}
+    card = members["small/README.md"].decode()
+    for words in (
+        "arc_length",
+        "| m |",
+        "pandas",
+        "read_parquet",
+        "DuckDB",
+        "hive_partitioning",
+        "theta_max_deg",
+        "--touch",
+    ):
+        assert words in card
+    assert members["small/uv.lock"] == (Path(__file__).parents[1] / "uv.lock").read_bytes()
+    versions = json.loads(members["small/software.json"])
+    assert {"arcmax", "numpy", "snakemake", "python"} <= set(versions)
+
+
+def test_archive_is_deterministic(small_archive: Path) -> None:
+    """Sorted members, fixed times, owners and modes, gzip without time or name."""
+    data = small_archive.read_bytes()
+    assert data[4:8] == b"\0\0\0\0"  # gzip MTIME
+    with tarfile.open(small_archive) as tar:
+        infos = tar.getmembers()
+    assert [i.name for i in infos] == sorted(i.name for i in infos)
+    assert {(i.mtime, i.uid, i.gid, i.uname, i.gname) for i in infos} == {(0, 0, 0, "", "")}
+    members = _members(data)
+    rebuilt = archive_bytes(
+        "small", {k[len("small/") :]: v for k, v in members.items() if k != "small/manifest.json"}
+    )
+    assert rebuilt == data
+
+
+def test_one_altered_byte_names_the_file(small_archive: Path, tmp_path: Path) -> None:
+    members = _members(small_archive.read_bytes())
+    target = "small/sweeps/model=quadratic/n=1.0/v0=1.0/p=2.0/sweep.parquet"
+    data = bytearray(members[target])
+    data[len(data) // 2] ^= 0x01
+    members[target] = bytes(data)
+    copy = _repack(members, tmp_path / "altered.tar.gz")
+    problems = verify_archive(copy)
+    assert len(problems) == 1 and problems[0].startswith(target) and "altered" in problems[0]
+    assert cli_main(["verify", str(copy)]) == 1
+
+
+def test_one_altered_byte_of_the_compressed_file_is_reported(
+    small_archive: Path, tmp_path: Path
+) -> None:
+    data = bytearray(small_archive.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    copy = tmp_path / "damaged.tar.gz"
+    copy.write_bytes(bytes(data))
+    problems = verify_archive(copy)
+    assert problems
+    assert any("small/" in p for p in problems), problems  # names the member it broke in
+
+
+def test_missing_and_unexpected_files(small_archive: Path, tmp_path: Path) -> None:
+    members = _members(small_archive.read_bytes())
+    gone = "small/figures/fig8_theta_max_vs_exponent.pdf"
+    del members[gone]
+    members["small/notes.txt"] = b"added later\n"
+    problems = verify_archive(_repack(members, tmp_path / "changed.tar.gz"))
+    assert any(p.startswith(gone) and "missing" in p for p in problems)
+    assert any(p.startswith("small/notes.txt") and "unexpected" in p for p in problems)
+    assert len(problems) == 2
+
+
+def test_missing_manifest(tmp_path: Path) -> None:
+    path = _repack({"study/a.txt": b"a"}, tmp_path / "nomanifest.tar.gz")
+    assert any("manifest.json: missing" in p for p in verify_archive(path))
+
+
+def _link(name: str, target: str, kind: bytes) -> tarfile.TarInfo:
+    info = tarfile.TarInfo(name)
+    info.type = kind
+    info.linkname = target
+    return info
+
+
+@pytest.mark.parametrize(
+    ("member", "reason"),
+    [
+        (tarfile.TarInfo("/etc/evil"), "absolute path"),
+        (tarfile.TarInfo("study/../../evil"), "'..'"),
+        (_link("study/link", "/etc/passwd", tarfile.SYMTYPE), "outside"),
+        (_link("study/link", "../../x", tarfile.SYMTYPE), "outside"),
+        (_link("study/hard", "/etc/passwd", tarfile.LNKTYPE), "outside"),
+        (_link("study/inside", "a.txt", tarfile.SYMTYPE), "link"),
+    ],
+)
+def test_unsafe_members_are_rejected_without_extraction(
+    member: tarfile.TarInfo, reason: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    good = archive_bytes("study", {"a.txt": b"a"})
+    members = _members(good)
+    path = _repack(members, tmp_path / "unsafe.tar.gz", extra=[member])
+    monkeypatch.chdir(tmp_path)
+    problems = verify_archive(path)
+    assert any("unsafe member rejected" in p and reason in p for p in problems), problems
+    assert not (tmp_path / "evil").exists() and not Path("/etc/evil").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["unsafe.tar.gz"]
+
+
+def test_build_is_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A failed archive step leaves no partial .tar.gz under its final name, nor a temp file."""
+    final = tmp_path / "study.tar.gz"
+
+    def broken(self, data):
+        Path.write_text(self, "partial")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(Path, "write_bytes", broken)
+    with pytest.raises(OSError, match="disk full"):
+        build_archive(final, "study", {"a.txt": b"a"})
+    monkeypatch.undo()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_member_names_must_be_relative() -> None:
+    for bad in ("/abs", "../up", "a/../../b"):
+        with pytest.raises(ValueError, match="relative"):
+            archive_bytes("s", {bad: b""})
+
+
+def test_gzip_header_has_no_name(tmp_path: Path) -> None:
+    data = build_archive(tmp_path / "s.tar.gz", "s", {"a": b"1"}).read_bytes()
+    assert data[3] & 0x08 == 0  # FNAME flag unset
+    assert gzip.decompress(data)  # a valid gzip stream

@@ -26,8 +26,11 @@ SWEEP_COLUMNS = (
 # O(h^4 L^(5)) ~ 1e-13 and the rounding error O(eps L / h) ~ 1e-13 at this step, so the root
 # of the derivative is found to ~1e-12 rad, far inside the promised 1e-5 degrees.
 _DIFF_STEP = 1e-3
-# Coarse grid that brackets the maximum before the root search, radians.
-_BRACKET_GRID = np.linspace(np.radians(0.5), np.radians(89.5), 179)
+# Coarse grid that brackets the maximum before the root search, radians; it closes in on the
+# vertical, where strong drag puts the maximum.
+_BRACKET_GRID = np.radians(
+    np.concatenate([np.arange(0.5, 89.75, 0.5), [89.75, 89.9, 89.95, 89.99, 89.999, 90.0]])
+)
 
 
 def sweep(
@@ -95,6 +98,33 @@ def _arc_length_slope(medium: Medium, theta: float) -> float:
     return float((f[0] - 8.0 * f[1] + 8.0 * f[2] - f[3]) / (12.0 * h))
 
 
+def _stationary_maximum(medium: Medium) -> float:
+    """The global maximum of ``L(theta)`` on ``(0, pi/2]``, as a root of ``dL/dtheta``."""
+    grid = _arc_length(medium, _BRACKET_GRID)
+    k = int(np.argmax(grid))
+    if k == len(_BRACKET_GRID) - 1:
+        # L(theta) is even about the vertical, so pi/2 is always stationary; here it is the
+        # maximum (strong drag: the optimum has crept all the way up).
+        return float(np.pi / 2)
+    at = _BRACKET_GRID[k]
+    slope = _arc_length_slope(medium, at)
+    if slope == 0.0:  # pragma: no cover - a grid point that is the root to rounding
+        return float(at)
+    if slope > 0:
+        lo, hi = at, _BRACKET_GRID[k + 1]
+    else:
+        lo, hi = (_BRACKET_GRID[k - 1] if k > 0 else 0.5 * at), at
+    if hi == np.pi / 2:
+        # dL/dtheta vanishes at the vertical by symmetry: step back to where it is negative.
+        for j in range(1, 60):
+            hi = lo + (np.pi / 2 - lo) * (1.0 - 0.5**j)
+            if _arc_length_slope(medium, hi) < 0:
+                break
+    return brentq(
+        lambda t: _arc_length_slope(medium, t), lo, hi, xtol=1e-14, rtol=1e-14, maxiter=200
+    )
+
+
 def optimum(
     model: str,
     *,
@@ -125,23 +155,13 @@ def optimum(
     Notes
     -----
     Accuracy: ``theta*`` within 1e-5 degrees (in practice ~1e-9) for ``0 <= beta <= 1000``.
-    The optimum tends to 90 degrees as beta grows.
+    The optimum creeps towards 90 degrees as beta grows.  ``L(theta)`` is even about the
+    vertical, so ``theta = 90`` is always a stationary point: a local minimum in vacuum, and
+    above a critical drag (``beta ~ 400`` for linear drag, lower for ``p < 1``) the maximum
+    itself, which is then returned exactly as 90 degrees.
     """
     medium = make_medium(model, n=n, v0=v0, g=g, p=p)
-    grid = _arc_length(medium, _BRACKET_GRID)
-    k = int(np.argmax(grid))
-    lo = _BRACKET_GRID[max(k - 1, 0)]
-    hi = _BRACKET_GRID[min(k + 1, len(_BRACKET_GRID) - 1)]
-    slope_lo = _arc_length_slope(medium, lo)
-    slope_hi = _arc_length_slope(medium, hi)
-    if k == len(_BRACKET_GRID) - 1 and slope_hi > 0:
-        hi = np.pi / 2 - 1e-9  # pragma: no cover - the optimum stays below 89.5 deg here
-    if slope_lo > 0 > slope_hi:
-        theta = brentq(
-            lambda t: _arc_length_slope(medium, t), lo, hi, xtol=1e-14, rtol=1e-14, maxiter=200
-        )
-    else:  # pragma: no cover - defensive: the maximum sits on the grid point itself
-        theta = float(_BRACKET_GRID[k])
+    theta = _stationary_maximum(medium)
     at = evaluate(medium, np.array([theta]))
     return {
         "model": medium.model,

@@ -12,7 +12,8 @@ tests.  It integrates, in physical units,
 from ``r(0) = 0``, ``v(0) = v0 (cos theta, sin theta)`` with DOP853 until the landing event
 ``y = 0`` (falling), and reads the apex from a second event ``v_y = 0``.
 
-Accuracy: set by ``rtol``/``atol`` (default 1e-12 / 1e-14 relative to the problem's scales);
+Accuracy: set by ``rtol``/``atol`` (default 1e-12 / 1e-14 relative to the flight's scales:
+``v0^2/g sin(theta)`` for lengths, ``sin^2`` for heights);
 the engine's tests measure agreement of order 1e-11 or better.  It is slow by design: a Python
 loop over angles with a Python right-hand side.
 """
@@ -56,7 +57,10 @@ def _solve_one(medium: Medium, theta: float, rtol: float, atol: float) -> tuple[
         v_term = (g / n) ** (1.0 / p)
         t_max += 2.0 * (0.5 * v0**2 / g) / v_term
     y0 = [0.0, 0.0, v0 * np.cos(theta), v0 * np.sin(theta), 0.0]
-    scale = np.array([L, L, v0, v0, L])
+    # Absolute tolerances follow the flight's own scales, so that a grazing shot (height
+    # ~ sin^2 theta) is resolved as well as a steep one.
+    s = max(np.sin(theta), 1e-300)
+    scale = np.array([L * s, L * s * s, v0, v0 * s, L * s])
     sol = solve_ivp(
         rhs,
         (0.0, t_max),

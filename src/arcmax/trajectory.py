@@ -11,8 +11,8 @@ import pandas as pd
 from numpy.typing import ArrayLike
 from scipy.integrate import solve_ivp
 
+from arcmax.engine import evaluate
 from arcmax.params import Medium, check_angles, make_medium
-from arcmax.reference import reference_sweep
 
 
 def _closed_form(medium: Medium, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -75,9 +75,7 @@ def trajectory(
     theta = check_angles(theta_rad)
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
         raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
-    flight = reference_sweep(
-        medium.model, theta, n=medium.n, v0=medium.v0, g=medium.g, p=medium.p, rtol=1e-10
-    )["flight_time"]
+    flight = evaluate(medium, theta)["flight_time"]
     frames = []
     for th, tf in zip(theta, flight, strict=True):
         t = np.linspace(0.0, tf, samples)

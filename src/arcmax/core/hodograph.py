@@ -168,13 +168,16 @@ def _land(
     q_a: np.ndarray,
     remaining: np.ndarray,
     drop_nodes: np.ndarray,
+    height: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Solve ``int_a^z v^2 tanh = remaining`` for ``z`` in ``[a, b]``.
 
     The first guess comes from the cumulative integral at the panel's nodes
     (``drop_nodes``, linear between nodes).  Safeguarded Newton steps follow, each integrating
     ``[a, z]`` afresh with the panel rule, so the root keeps relative precision however small
-    ``z - a`` is.  Returns ``z``, the integrals ``(5, k)`` over ``[a, z]`` and the speed at z.
+    ``z - a`` is.  A root is accepted once the height equation holds to rounding relative to
+    the apex ``height`` (the size of the terms it balances), or the step is at rounding in z.
+    Returns ``z``, the integrals ``(5, k)`` over ``[a, z]`` and the speed at ``z``.
     """
     half = 0.5 * (b - a)
     nodes = np.concatenate(
@@ -204,8 +207,12 @@ def _land(
             newton = zt - np.where(slope > 0, resid / slope, np.inf)
         inside = (newton > lo[todo]) & (newton < hi[todo])
         z_new = np.where(inside, newton, 0.5 * (lo[todo] + hi[todo]))
-        # Converged: the step is at rounding level.  The integrals at zt are then final.
-        done = np.abs(z_new - zt) <= 8 * np.finfo(float).eps * np.abs(zt)
+        # Converged: the residual or the step is at rounding level; the integrals at zt are
+        # then final.
+        eps = np.finfo(float).eps
+        done = (np.abs(resid) <= 8 * eps * height[todo]) | (
+            np.abs(z_new - zt) <= 8 * eps * np.abs(zt)
+        )
         fin = todo[done]
         z_out[fin] = zt[done]
         sums_out[:, fin] = sums[:, done]
@@ -270,6 +277,7 @@ def hodograph_flight(theta: np.ndarray, beta: float, p: float) -> Flight:
                 qa[lands],
                 height[idx] - drop[idx],
                 drop_nodes[lands],
+                height[idx],
             )
             _finish(out, idx, total[:, idx] + part[:3], height[idx], v_f, z_f)
         go = ~lands

@@ -114,7 +114,11 @@ def linear_flight(theta: np.ndarray, beta: float) -> Flight:
     u = beta * t
     x_range = c * t * (-np.expm1(-u) / u)
     height = s * s * _h2(beta * s)
-    vx, vy = c * np.exp(-u), s - t
+    # Impact velocity: vy = s - T exactly, but that difference cancels once the fall has
+    # reached the terminal speed 1/beta; vy = ((1 + beta s) e^{-u} - 1)/beta does not, there.
+    decayed = (1.0 + beta * s) * np.exp(-u)
+    vx = c * np.exp(-u)
+    vy = np.where(decayed < 0.5, (decayed - 1.0) / beta, s - t)
     v_f = np.hypot(vx, vy)
     arc = np.where(vertical, 2.0 * height, _arc_length(s, c, beta, t, x_range, vx, vy, v_f))
     return Flight(

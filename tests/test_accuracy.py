@@ -1,0 +1,168 @@
+"""Accuracy against independent references (strength 3: other methods, higher precision).
+
+The promise (docstrings, README): relative error <= 1e-10 in arc length, flight time and
+range, for every model, 0 < theta <= 90 deg and 0 <= beta <= 1000; theta* within 1e-5 deg.
+The tests hold the engine to that promise, and report the measured error in the assertion.
+"""
+
+import itertools
+
+import mpmath as mp
+import numpy as np
+import pytest
+from mp_reference import mp_flight
+
+import arcmax
+from arcmax.core.hodograph import hodograph_flight
+from arcmax.core.linear import linear_flight
+from arcmax.engine import dimensionless_flight
+from arcmax.params import make_medium
+from arcmax.reference import reference_sweep
+
+PROMISE = 1e-10
+KEYS = ("arc_length", "flight_time", "range", "max_height", "impact_speed")
+
+# (theta in degrees, beta, p): every method and regime, from grazing to near-vertical and from
+# weak to strong drag (steep landings, where the phi-formulation is ill-conditioned, are
+# left to the DOP853 comparison below).  Kept to points where mpmath takes < 2 s.
+MP_CASES = [
+    (1e-6, 1000.0, 2.0),
+    (1e-6, 1.0, 0.5),
+    (0.3, 0.01, 1.0),
+    (0.3, 1.0, 1.0),
+    (5.0, 1e-3, 2.0),
+    (30.0, 1.0, 1.0),
+    (45.0, 1.0, 2.0),
+    (60.0, 1.0, 1.5),
+    (60.3, 0.05, 1.0),
+    (70.0, 3.0, 1.0),
+    (75.0, 10.0, 3.0),
+    (20.0, 1000.0, 2.0),
+    (50.0, 20.0, 1.0),
+    (40.0, 0.5, 0.25),
+    (55.0, 1.0, 4.0),
+    (85.0, 1.0, 2.0),
+]
+
+
+@pytest.mark.parametrize(("theta_deg", "beta", "p"), MP_CASES)
+def test_against_mpmath(theta_deg, beta, p):
+    model = {1.0: "linear", 2.0: "quadratic"}.get(p, "power")
+    medium = make_medium(model, n=beta, p=p if model == "power" else None)
+    theta = np.radians(theta_deg)
+    flight = dimensionless_flight(medium, np.array([theta]))
+    exact = mp_flight(theta, beta, p, float(flight.impact_angle[0]))
+    for key in KEYS:
+        err = abs(getattr(flight, key)[0] / float(exact[key]) - 1)
+        assert err < PROMISE, f"{key}: relative error {err:.2e}"
+    assert float(abs(flight.impact_angle[0] - exact["impact_angle"])) < 1e-12
+
+
+@pytest.mark.parametrize(
+    ("model", "n", "p"),
+    [
+        ("linear", 1.0, None),
+        ("quadratic", 1.0, None),
+        ("power", 1.0, 1.5),
+        ("quadratic", 1000.0, None),
+        ("linear", 1000.0, None),
+        ("power", 30.0, 3.0),
+        ("linear", 0.02, None),
+        ("power", 3.0, 0.5),
+    ],
+)
+def test_against_dop853_reference(model, n, p):
+    # The time-domain reference at rtol 1e-12 over the whole angle range.
+    theta = np.radians(np.array([0.5, 3.0, 15.0, 35.0, 55.0, 70.0, 82.0, 88.0, 89.9, 90.0]))
+    got = arcmax.sweep(model, theta, n=n, v0=2.0, g=9.81, p=p)
+    ref = reference_sweep(model, theta, n=n, v0=2.0, g=9.81, p=p, rtol=1e-13, atol=1e-15)
+    for key in ("arc_length", "flight_time", "range", "max_height"):
+        scale = np.where(got[key] == 0, 1.0, ref[key])
+        err = np.abs(got[key] - ref[key]) / np.abs(scale)
+        if key == "range":  # zero at 90 deg: compare absolutely there
+            err[-1] = abs(got[key].iloc[-1]) / (4.0 / 9.81)
+        assert err.max() < 2e-11, f"{key}: {err.max():.2e} at {np.argmax(err)}"
+
+
+def test_linear_closed_form_against_quadrature_where_both_apply():
+    # Two formulations of linear drag: the Lambert-W/elementary closed forms and the p = 1
+    # hodograph quadrature, over the region where the engine uses the closed form.
+    theta = np.radians(np.linspace(1.0, 89.999, 400))
+    for beta in (0.1, 0.5, 1.0, 7.0, 60.0, 1000.0):
+        a, b = linear_flight(theta, beta), hodograph_flight(theta, beta, 1.0)
+        for key in KEYS:
+            err = np.max(np.abs(getattr(a, key) / getattr(b, key) - 1))
+            assert err < 1e-11, f"beta={beta} {key}: {err:.2e}"
+
+
+def test_linear_flight_time_is_the_lambert_root():
+    # (1 + beta s)(1 - e^{-beta T}) = beta T, solved at 40 digits.
+    theta = np.radians([0.01, 1.0, 30.0, 60.0, 90.0])
+    for beta in (1e-4, 0.3, 1.0, 1000.0):
+        times = arcmax.sweep("linear", theta, n=beta)["flight_time"]
+        for t, tf in zip(theta, times, strict=True):
+            with mp.workdps(40):
+                a = 1 + beta * mp.sin(t)
+                u = a + mp.lambertw(-a * mp.exp(-a))
+                assert tf == pytest.approx(float(mp.re(u) / beta), rel=1e-13)
+
+
+def test_quadratic_vertical_closed_form():
+    # Up: H = log(1+beta)/(2 beta); down: v_f = (1+beta)^-1/2 (from v dv/dy = beta v^2 - 1).
+    for beta in (1e-3, 1.0, 1000.0):
+        row = arcmax.sweep("quadratic", [np.pi / 2], n=beta).iloc[0]
+        assert row["max_height"] == pytest.approx(np.log1p(beta) / (2 * beta), rel=1e-14)
+        assert row["arc_length"] == pytest.approx(2 * row["max_height"], rel=1e-15)
+        assert row["impact_speed"] == pytest.approx((1 + beta) ** -0.5, rel=1e-14)
+
+
+def _optimum_from_reference(model, n, p=None):
+    """theta* from the DOP853 reference alone: Brent on its five-point dL/dtheta."""
+    from scipy.optimize import brentq
+
+    def slope(t):
+        h = 1e-3
+        f = reference_sweep(
+            model, t + h * np.array([-2, -1, 1, 2]), n=n, p=p, rtol=1e-13, atol=1e-16
+        )
+        a = f["arc_length"]
+        return (a[0] - 8 * a[1] + 8 * a[2] - a[3]) / (12 * h)
+
+    best = np.radians(arcmax.optimum(model, n=n, p=p)["theta_max_deg"])
+    return np.degrees(brentq(slope, best - 0.02, best + 0.02, xtol=1e-13))
+
+
+@pytest.mark.parametrize(
+    ("model", "n", "p"), [("linear", 1.0, None), ("quadratic", 1.0, None), ("power", 1.0, 0.5)]
+)
+def test_optimum_angle_against_reference(model, n, p):
+    got = arcmax.optimum(model, n=n, p=p)["theta_max_deg"]
+    assert got == pytest.approx(_optimum_from_reference(model, n, p), abs=1e-6)
+
+
+def test_optimum_is_a_stationary_maximum():
+    for model, n, p in [("linear", 0.3, None), ("quadratic", 1000.0, None), ("power", 10.0, 2.5)]:
+        best = arcmax.optimum(model, n=n, p=p)
+        t = np.radians(best["theta_max_deg"])
+        around = arcmax.sweep(model, t + np.array([-1e-3, 0.0, 1e-3]), n=n, p=p)["arc_length"]
+        assert around[1] > around[0] and around[1] > around[2]
+        assert around[1] == pytest.approx(best["arc_length_max"], rel=1e-15)
+
+
+def test_optimum_creeps_towards_vertical_with_drag():
+    angles = [
+        arcmax.optimum("quadratic", n=b)["theta_max_deg"] for b in (0.0, 0.1, 1, 10, 100, 1000)
+    ]
+    assert angles[0] == pytest.approx(56.4658, abs=1e-4)
+    assert all(b > a for a, b in itertools.pairwise(angles))
+    assert angles[-1] < 90.0
+
+
+def test_strong_drag_puts_the_maximum_at_the_vertical():
+    # L is even about 90 deg; for linear drag beyond beta ~ 25 the vertical throw is the
+    # longest path: L rises monotonically to it and optimum() returns exactly 90.
+    best = arcmax.optimum("linear", n=1000.0)
+    assert best["theta_max_deg"] == 90.0
+    assert best["arc_length_max"] == pytest.approx(2 * best["max_height"], rel=1e-15)
+    arcs = arcmax.sweep("linear", np.radians([80.0, 89.0, 89.9, 90.0]), n=1000.0)["arc_length"]
+    assert np.all(np.diff(arcs) > 0)

@@ -281,3 +281,35 @@ def test_figure_metadata_is_fixed(small_results: Path, ext: str) -> None:
         assert b"CreationDate" not in data and b"arcmax" in data
     else:
         assert b"arcmax" in data
+
+
+def test_sweep_threads_give_the_same_table() -> None:
+    """The sweep job honours `threads` through joblib, without changing a bit."""
+    from arcmax.datasets import sweep_table
+    from arcmax.study import angle_grid_deg, make_point
+
+    point = make_point("quadratic", 1.0, 1.0, None)
+    angles = angle_grid_deg(0.5, 90.0, 0.5)
+    assert sweep_table(point, 1.0, angles, n_jobs=2).equals(
+        sweep_table(point, 1.0, angles, n_jobs=1), check_metadata=True
+    )
+
+
+def test_maxima_flag_a_refined_optimum_beaten_by_the_grid() -> None:
+    """A refined optimum with less arc length than a swept angle is reported, not hidden."""
+    from arcmax.datasets import check_maxima
+
+    table = pd.DataFrame(
+        {
+            "model": ["linear", "linear"],
+            "n": [100.0, 1.0],
+            "v0": [1.0, 1.0],
+            "p": [1.0, 1.0],
+            "theta_max_deg": [89.5, 60.2995],
+            "arc_length_max": [0.0190766, 0.646849311560421],
+            "grid_theta_max_deg": [90.0, 60.3],
+            "grid_arc_length_max": [0.0190770, 0.6468493115],
+        }
+    )
+    problems = check_maxima(table)
+    assert len(problems) == 1 and "n=100.0" in problems[0] and "90.0 deg" in problems[0]

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -92,19 +93,40 @@ def sweep_metadata(point: GridPoint, g: float) -> dict[str, str]:
     }
 
 
-def sweep_table(point: GridPoint, g: float, angles_deg: Sequence[float]) -> pa.Table:
+#: Fewest angles per joblib task when a sweep job has several threads.
+MIN_ANGLES_PER_TASK = 64
+
+
+def sweep_table(
+    point: GridPoint, g: float, angles_deg: Sequence[float], n_jobs: int = 1
+) -> pa.Table:
     """Sweep one grid point over ``angles_deg`` and return it as a :class:`pyarrow.Table`.
 
     The table has :data:`arcmax.SWEEP_COLUMNS` (no partition columns: the path holds them)
-    and the metadata of :func:`sweep_metadata`.
+    and the metadata of :func:`sweep_metadata`.  With ``n_jobs > 1`` (the job's ``threads``)
+    the angles are split into chunks of at least :data:`MIN_ANGLES_PER_TASK` swept in
+    parallel by joblib threads; every angle is computed independently, so the table is the
+    same to the bit.
     """
     import numpy as np
+    import pandas as pd
     import pyarrow as pa
 
     from arcmax.api import SWEEP_COLUMNS, sweep
 
     degrees = np.asarray(angles_deg, dtype=np.float64)
-    frame = sweep(theta_rad=np.radians(degrees), **point.engine_kwargs(g))
+    kwargs = point.engine_kwargs(g)
+    tasks = min(int(n_jobs), degrees.size // MIN_ANGLES_PER_TASK)
+    if tasks > 1:
+        from joblib import Parallel, delayed
+
+        chunks = np.array_split(np.radians(degrees), tasks)
+        parts = Parallel(n_jobs=tasks, prefer="threads")(
+            delayed(sweep)(theta_rad=chunk, **kwargs) for chunk in chunks
+        )
+        frame = pd.concat(parts, ignore_index=True)
+    else:
+        frame = sweep(theta_rad=np.radians(degrees), **kwargs)
     frame["theta_deg"] = degrees  # exactly the configured angles, not degrees(radians(x))
     columns = {name: pa.array(frame[name].to_numpy(), type=pa.float64()) for name in SWEEP_COLUMNS}
     table = pa.table(columns)
@@ -136,11 +158,12 @@ def write_sweep(
     angles_deg: Sequence[float],
     sweep_path: str | os.PathLike[str],
     optimum_path: str | os.PathLike[str],
+    n_jobs: int = 1,
 ) -> None:
     """Compute and write one grid point's sweep (Parquet) and refined optimum (JSON)."""
     from arcmax.io import write_json, write_parquet
 
-    write_parquet(sweep_table(point, g, angles_deg), sweep_path)
+    write_parquet(sweep_table(point, g, angles_deg, n_jobs), sweep_path)
     write_json(optimum_record(point, g), optimum_path)
 
 
@@ -242,7 +265,29 @@ def maxima_table(
             row[f"fit_d{degree}_theta_max_deg"] = fit.theta_max_deg
         rows.append(row)
     columns = [*MAXIMA_COLUMNS, *(f"fit_d{d}_theta_max_deg" for d in degrees)]
-    return pd.DataFrame(rows, columns=columns)
+    table = pd.DataFrame(rows, columns=columns)
+    for problem in check_maxima(table):
+        warnings.warn(problem, RuntimeWarning, stacklevel=2)
+    return table
+
+
+#: Relative margin by which a swept arc length may exceed the refined maximum (the engine's
+#: stated accuracy is far tighter; this only catches a refined optimum that is not a maximum).
+_GRID_BEATS_REFINED_RTOL = 1e-9
+
+
+def check_maxima(maxima: pd.DataFrame) -> list[str]:
+    """Rows where a swept angle has a longer arc than the refined optimum: a wrong optimum."""
+    problems = []
+    for row in maxima.itertuples():
+        if row.grid_arc_length_max > row.arc_length_max * (1 + _GRID_BEATS_REFINED_RTOL):
+            problems.append(
+                f"{row.model} n={row.n!r} v0={row.v0!r} p={row.p!r}: the swept angle "
+                f"{row.grid_theta_max_deg!r} deg has arc length {row.grid_arc_length_max!r}, "
+                f"longer than the refined optimum's {row.arc_length_max!r} at "
+                f"{row.theta_max_deg!r} deg"
+            )
+    return problems
 
 
 _SWEEP_DOCS = {

@@ -353,10 +353,11 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
 
     The vacuum point (exponent 0, n ignored) joins every series of its launch speed.
     """
-    fig, ax = plt.subplots(figsize=(6.6, 4.4), layout="constrained")
-    vacuum = maxima[maxima["model"] == "vacuum"]
     media = maxima[maxima["model"] != "vacuum"]
     series = sorted({(r.n, r.v0) for r in media.itertuples()})
+    outside = len(series) > 3  # many series: their legend goes right of the axes
+    fig, ax = plt.subplots(figsize=(9.0 if outside else 6.6, 4.6), layout="constrained")
+    vacuum = maxima[maxima["model"] == "vacuum"]
     v0s = sorted(set(maxima["v0"]))
     cmap = plt.get_cmap("cividis")  # not a model colour: lines are (n, v0) series
     ps = sorted(set(media.loc[media["model"] == "power", "p"]))
@@ -393,8 +394,15 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
     ]
     legend = ax.legend(handles=handles, title="model", loc="upper left")
     ax.add_artist(legend)
-    if series:
-        ax.legend(title="series (n, v$_0$)", loc="lower right", ncols=1 + len(series) // 8)
+    if outside:
+        ax.legend(
+            title="series (n, v$_0$)",
+            loc="upper left",
+            bbox_to_anchor=(1.01, 1.0),
+            ncols=1 + len(series) // 16,
+        )
+    elif series:
+        ax.legend(title="series (n, v$_0$)", loc="lower right")
     ax.set_xlabel("velocity exponent p of the drag (0 = vacuum, 1 = linear, 2 = quadratic)")
     ax.set_ylabel("maximising angle θ* (degrees)")
     g = float(maxima["g"].iloc[0])

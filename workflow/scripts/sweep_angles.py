@@ -21,7 +21,12 @@ def main(smk) -> None:
     grid_point = make_point(point["model"], point["n"], point["v0"], point["p"])
     print(f"sweeping {grid_point.partition}, g = {point['g']!r}")
     write_sweep(
-        grid_point, point["g"], smk.params.angles_deg, smk.output.sweep, smk.output.optimum
+        grid_point,
+        point["g"],
+        smk.params.angles_deg,
+        smk.output.sweep,
+        smk.output.optimum,
+        n_jobs=smk.threads,
     )
     print("done")
 

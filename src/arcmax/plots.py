@@ -162,7 +162,7 @@ def figure_trajectories_side_by_side(
     """Fig. 4: the media side by side, each against vacuum, on shared axes."""
     k = len(media)
     fig, axes = plt.subplots(
-        1, k, figsize=(4.6 * k, 3.0), sharex=True, sharey=True, layout="constrained", squeeze=False
+        1, k, figsize=(4.6 * k, 3.5), sharex=True, sharey=True, layout="constrained", squeeze=False
     )
     for ax, (point, frame, colour) in zip(axes[0], media, strict=True):
         _draw_trajectories(ax, frame, vacuum, point, colour)

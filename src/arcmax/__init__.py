@@ -18,6 +18,7 @@ except PackageNotFoundError:  # pragma: no cover - running from a source tree
 
 _LAZY = {
     "sweep": "arcmax.api",
+    "sweep_arrays": "arcmax.api",
     "optimum": "arcmax.api",
     "SWEEP_COLUMNS": "arcmax.api",
     "trajectory": "arcmax.trajectory",
@@ -25,11 +26,19 @@ _LAZY = {
 }
 
 if TYPE_CHECKING:  # pragma: no cover
-    from arcmax.api import SWEEP_COLUMNS, optimum, sweep
+    from arcmax.api import SWEEP_COLUMNS, optimum, sweep, sweep_arrays
     from arcmax.params import MODELS
     from arcmax.trajectory import trajectory
 
-__all__ = ["MODELS", "SWEEP_COLUMNS", "__version__", "optimum", "sweep", "trajectory"]
+__all__ = [
+    "MODELS",
+    "SWEEP_COLUMNS",
+    "__version__",
+    "optimum",
+    "sweep",
+    "sweep_arrays",
+    "trajectory",
+]
 
 
 def __getattr__(name: str) -> Any:

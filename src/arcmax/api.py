@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
-import numpy as np
-import pandas as pd
-from numpy.typing import ArrayLike
-from scipy.optimize import brentq
+from typing import TYPE_CHECKING
 
+import numpy as np
+from numpy.typing import ArrayLike
+
+from arcmax.core.roots import brent
 from arcmax.engine import evaluate
 from arcmax.params import Medium, check_angles, make_medium
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
 
 #: Columns of :func:`sweep`, in order.
 SWEEP_COLUMNS = (
@@ -80,11 +84,29 @@ def sweep(
     ValueError
         For an unknown model, a parameter out of range or an angle outside (0, pi/2].
     """
+    import pandas as pd  # here, so that sweep_arrays and optimum stay free of pandas
+
+    return pd.DataFrame(sweep_arrays(model, theta_rad, n=n, v0=v0, g=g, p=p))
+
+
+def sweep_arrays(
+    model: str,
+    theta_rad: ArrayLike,
+    *,
+    n: float = 0.0,
+    v0: float = 1.0,
+    g: float = 1.0,
+    p: float | None = None,
+) -> dict[str, np.ndarray]:
+    """The columns of :func:`sweep` as a dict of NumPy arrays, in :data:`SWEEP_COLUMNS` order.
+
+    Same arguments, checks, units and accuracy as :func:`sweep`; for callers that need no
+    DataFrame (pipeline jobs writing Parquet with pyarrow).
+    """
     medium = make_medium(model, n=n, v0=v0, g=g, p=p)
     theta = check_angles(theta_rad)
-    out = evaluate(medium, theta)
-    frame = pd.DataFrame({"theta_rad": theta, "theta_deg": np.degrees(theta), **out})
-    return frame.loc[:, list(SWEEP_COLUMNS)]
+    out = {"theta_rad": theta, "theta_deg": np.degrees(theta), **evaluate(medium, theta)}
+    return {name: out[name] for name in SWEEP_COLUMNS}
 
 
 def _arc_length(medium: Medium, theta: np.ndarray) -> np.ndarray:
@@ -120,9 +142,7 @@ def _stationary_maximum(medium: Medium) -> float:
             hi = lo + (np.pi / 2 - lo) * (1.0 - 0.5**j)
             if _arc_length_slope(medium, hi) < 0:
                 break
-    return brentq(
-        lambda t: _arc_length_slope(medium, t), lo, hi, xtol=1e-14, rtol=1e-14, maxiter=200
-    )
+    return brent(lambda t: _arc_length_slope(medium, t), lo, hi, xtol=1e-14, rtol=1e-14)
 
 
 def optimum(

@@ -109,10 +109,9 @@ def sweep_table(
     same to the bit.
     """
     import numpy as np
-    import pandas as pd
     import pyarrow as pa
 
-    from arcmax.api import SWEEP_COLUMNS, sweep
+    from arcmax.api import SWEEP_COLUMNS, sweep_arrays
 
     degrees = np.asarray(angles_deg, dtype=np.float64)
     kwargs = point.engine_kwargs(g)
@@ -122,13 +121,21 @@ def sweep_table(
 
         chunks = np.array_split(np.radians(degrees), tasks)
         parts = Parallel(n_jobs=tasks, prefer="threads")(
-            delayed(sweep)(theta_rad=chunk, **kwargs) for chunk in chunks
+            delayed(sweep_arrays)(theta_rad=chunk, **kwargs) for chunk in chunks
         )
-        frame = pd.concat(parts, ignore_index=True)
+        frame = {name: np.concatenate([part[name] for part in parts]) for name in SWEEP_COLUMNS}
     else:
-        frame = sweep(theta_rad=np.radians(degrees), **kwargs)
+        frame = sweep_arrays(theta_rad=np.radians(degrees), **kwargs)
     frame["theta_deg"] = degrees  # exactly the configured angles, not degrees(radians(x))
-    columns = {name: pa.array(frame[name].to_numpy(), type=pa.float64()) for name in SWEEP_COLUMNS}
+    # Arrays from raw buffers: pa.array() on NumPy input would import pandas (~0.5 s a job).
+    columns = {
+        name: pa.Array.from_buffers(
+            pa.float64(),
+            len(frame[name]),
+            [None, pa.py_buffer(np.ascontiguousarray(frame[name], dtype=np.float64))],
+        )
+        for name in SWEEP_COLUMNS
+    }
     table = pa.table(columns)
     meta = {k.encode(): v.encode() for k, v in sweep_metadata(point, g).items()}
     return table.replace_schema_metadata(meta)

@@ -21,10 +21,9 @@ Accuracy: closed forms to rounding; quadratures to about 1e-13 relative.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.optimize import brentq
 
 from arcmax.core.flight import Flight
+from arcmax.core.roots import brent
 
 #: Beyond y = -log(1 - v/v_t) = 40 the speed equals the terminal speed to rounding.
 _Y_LINEAR = 40.0
@@ -33,6 +32,8 @@ _QUAD = {"epsabs": 0.0, "epsrel": 1.2e-14, "limit": 400}  # quad needs > 50 eps
 
 def _integral(f, lo: float, hi: float) -> float:
     """``int_lo^hi f``; ``full_output`` keeps quad's advisory warnings out of the output."""
+    from scipy.integrate import quad  # imported here: only a vertical throw with p != 2 needs it
+
     return quad(f, lo, hi, full_output=1, **_QUAD)[0] if hi > lo else 0.0
 
 
@@ -58,7 +59,7 @@ def vertical_flight(beta: float, p: float) -> Flight:
             def drop(v_f: float) -> float:
                 return _speed_integral(lambda v: v / (1.0 - beta * v**p), v_f, p) - height
 
-            v_f = brentq(drop, 0.0, 1.0, xtol=1e-16, rtol=4 * np.finfo(float).eps)
+            v_f = brent(drop, 0.0, 1.0, xtol=1e-16)
             t_dn = _speed_integral(lambda v: 1.0 / (1.0 - beta * v**p), v_f, p)
             return _vertical(height, t_up + t_dn, v_f)
 
@@ -78,7 +79,7 @@ def vertical_flight(beta: float, p: float) -> Flight:
         # excess is linear in y; below that, a bracketed root on [0, 45].
         y = p * (target - reg_total)
         if y < _Y_LINEAR:
-            y = brentq(excess, 0.0, _Y_LINEAR + 5.0, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            y = brent(excess, 0.0, _Y_LINEAR + 5.0, xtol=1e-15)
         x_f = -np.expm1(-y)
         v_f = v_t * x_f
         time = t_up + v_t * (_integral(reg_time, 0.0, x_f) + y / p)

@@ -112,11 +112,15 @@ def test_one_altered_byte_names_the_file(small_archive: Path, tmp_path: Path) ->
     assert cli_main(["verify", str(copy)]) == 1
 
 
+@pytest.mark.parametrize("where", [0.05, 0.3, 0.5, 0.7, 0.95])
 def test_one_altered_byte_of_the_compressed_file_is_reported(
-    small_archive: Path, tmp_path: Path
+    small_archive: Path, tmp_path: Path, where: float
 ) -> None:
+    # Wherever the byte lands (tar header, file data, manifest), the damage is reported: a
+    # header that no longer parses ends tarfile's listing quietly, so the verifier reads the
+    # stream to its end and checks gzip's CRC.
     data = bytearray(small_archive.read_bytes())
-    data[len(data) // 2] ^= 0xFF
+    data[int(len(data) * where)] ^= 0xFF
     copy = tmp_path / "damaged.tar.gz"
     copy.write_bytes(bytes(data))
     problems = verify_archive(copy)

@@ -211,6 +211,16 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
                     manifest_raw, manifest_name = bytes(buffer), member.name
                 else:
                     digests[member.name] = (digest.hexdigest(), size)
+            # Read the compressed stream to its end: that checks gzip's CRC, and finds data
+            # past an early "end of archive" (a damaged header stops tarfile's listing quietly).
+            trailing = False
+            while chunk := tar.fileobj.read(_CHUNK):
+                trailing = trailing or bool(chunk.strip(b"\0"))
+            if trailing:
+                problems.append(
+                    f"{current}: the archive is damaged after this member (an unreadable "
+                    "header ends the listing early); later members cannot be checked"
+                )
     except FileNotFoundError:
         return [f"{path}: no such file"]
     except (tarfile.TarError, zlib.error, EOFError, OSError) as err:

@@ -129,11 +129,19 @@ def _optimum_from_reference(model, n, p=None):
         return (a[0] - 8 * a[1] + 8 * a[2] - a[3]) / (12 * h)
 
     best = np.radians(arcmax.optimum(model, n=n, p=p)["theta_max_deg"])
-    return np.degrees(brentq(slope, best - 0.02, best + 0.02, xtol=1e-13))
+    hi = min(best + 0.02, np.pi / 2 - 2.5e-3)  # the stencil reaches 2e-3 rad above
+    return np.degrees(brentq(slope, best - 0.02, hi, xtol=1e-13))
 
 
 @pytest.mark.parametrize(
-    ("model", "n", "p"), [("linear", 1.0, None), ("quadratic", 1.0, None), ("power", 1.0, 0.5)]
+    ("model", "n", "p"),
+    [
+        ("linear", 1.0, None),
+        ("linear", 10.0, None),
+        ("quadratic", 1.0, None),
+        ("quadratic", 100.0, None),
+        ("power", 1.0, 0.5),
+    ],
 )
 def test_optimum_angle_against_reference(model, n, p):
     got = arcmax.optimum(model, n=n, p=p)["theta_max_deg"]
@@ -159,10 +167,35 @@ def test_optimum_creeps_towards_vertical_with_drag():
 
 
 def test_strong_drag_puts_the_maximum_at_the_vertical():
-    # L is even about 90 deg; for linear drag beyond beta ~ 25 the vertical throw is the
-    # longest path: L rises monotonically to it and optimum() returns exactly 90.
+    # L is even about 90 deg.  For linear drag at beta = 1000 it rises monotonically towards the
+    # vertical, and the maximum is within the engine's resolution of it.
     best = arcmax.optimum("linear", n=1000.0)
-    assert best["theta_max_deg"] == 90.0
-    assert best["arc_length_max"] == pytest.approx(2 * best["max_height"], rel=1e-15)
-    arcs = arcmax.sweep("linear", np.radians([80.0, 89.0, 89.9, 90.0]), n=1000.0)["arc_length"]
-    assert np.all(np.diff(arcs) > 0)
+    assert 90.0 - best["theta_max_deg"] <= 1e-5
+    assert best["theta_max_uncertainty_deg"] <= 1e-5
+    vertical = arcmax.sweep("linear", [np.pi / 2], n=1000.0)["arc_length"].iloc[0]
+    assert vertical == pytest.approx(best["arc_length_max"], rel=4e-15)  # indistinguishable
+    arcs = arcmax.sweep("linear", np.radians([80.0, 89.0, 89.9, 89.99, 90.0]), n=1000.0)
+    assert np.all(np.diff(arcs["arc_length"]) > 0)
+
+
+@pytest.mark.parametrize(("n", "gap_deg"), [(25.0, 4.98e-4), (28.0, 1.19e-4)])
+def test_maximum_just_below_the_vertical(n, gap_deg):
+    # Near the critical drag the maximum sits a few 1e-4 deg below 90, above L(90) by only
+    # ~1e-12 relative: the near-vertical search must find it, not return 90.
+    best = arcmax.optimum("linear", n=n)
+    gap = 90.0 - best["theta_max_deg"]
+    assert gap == pytest.approx(gap_deg, abs=best["theta_max_uncertainty_deg"])
+    assert best["theta_max_uncertainty_deg"] < 0.2 * gap
+    around = np.radians(best["theta_max_deg"] + np.array([-2 * gap, 0.0, gap]))
+    arcs = arcmax.sweep("linear", around, n=n)["arc_length"].to_numpy()
+    assert arcs[1] > arcs[0] and arcs[1] > arcs[2]  # above both 90 - 3 gap and 90 itself
+
+
+def test_uncertainty_is_reported_and_small_away_from_the_vertical():
+    for model, n, p in [
+        ("vacuum", 0.0, None),
+        ("linear", 1.0, None),
+        ("power", 10.0, 2.5),
+        ("quadratic", 1000.0, None),
+    ]:
+        assert arcmax.optimum(model, n=n, p=p)["theta_max_uncertainty_deg"] < 1e-8

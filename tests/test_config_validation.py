@@ -3,7 +3,7 @@
 Each case is a small config under tests/configs/bad/ merged onto config/config.yaml, as a user's
 ``--configfile`` is.  Every case is checked against :func:`arcmax.study.load_study` (what
 common.smk runs before the DAG is built): one ConfigError whose one line names the key, the
-value and what is allowed.  One case of each kind (SNAKEMAKE_CASES) also runs through a real
+value and what is allowed.  Every case (SNAKEMAKE_CASES) also runs through a real
 ``snakemake --cores 1``: it must exit non-zero before any job starts, print that one message
 and no traceback, and change nothing under results/.
 """
@@ -72,30 +72,15 @@ CASES = {
     "study_empty": ["study = ''", "plain name"],
     "unknown_key": ["grdi", "not a known key", "grid"],
     "beta_too_large": ["model=quadratic/n=100.0/v0=10.0", "beta", "10000", "1000"],
+    "fit_degrees_empty": ["fit.degrees", "[]", "at least 1"],
+    "angles_too_many": ["angles.step", "1e-09", "at most 100000"],
+    "power_p_too_small": ["p", "0.1", "[0.25, 4]"],
 }
 
 
-#: One case per kind of bad input of issue 4 (item 1), run through a real snakemake; every
-#: case of CASES is also checked through load_study, which common.smk calls for every run.
-SNAKEMAKE_CASES = [
-    "unknown_model",
-    "negative_n",
-    "zero_v0",
-    "zero_g",
-    "nan_n",
-    "string_n",
-    "power_without_p",
-    "power_p_zero",
-    "angles_above_90",
-    "angles_start_after_stop",
-    "angles_step_zero",
-    "fit_degree_too_high",
-    "empty_grid",
-    "sheet_missing_column",
-    "sheet_duplicate_row",
-    "study_parent",
-    "study_absolute",
-]
+#: Every case also runs through a real snakemake (two at a time): exit non-zero before any
+#: job, one message, no traceback, results/ unchanged.
+SNAKEMAKE_CASES = sorted(CASES)
 
 
 def test_every_case_has_a_config() -> None:

@@ -197,7 +197,10 @@ def test_restored_archive_is_not_recomputed(tmp_path: Path, small_run: Path) -> 
         tar.extractall(project / "results", filter="data")
     touched = run_snakemake(project, "--cores", "2", "--touch", configfile=SMALL_CONFIG)
     assert touched.returncode == 0, touched.stderr[-3000:]
-    assert "sweep_angles" not in job_counts(touched.stdout + touched.stderr) or True
+    # --touch marks outputs (logs included) up to date without running a job: every log it
+    # leaves is empty, while a job that ran writes its first line at once.
+    written = [p for p in (project / "logs").rglob("*.log") if p.stat().st_size > 0]
+    assert not written, f"jobs ran during --touch: {written}"
     done = _dry_run(project)
     counts = job_counts(done.stdout)
     assert set(counts) <= {"build_archive", "archive"}, counts  # the archive is not restored

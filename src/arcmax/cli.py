@@ -131,6 +131,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, OSError) as err:
         print(f"arcmax: error: {err}", file=sys.stderr)
         return 2
+    except RuntimeError as err:  # a numerical failure: say so in one line, not a traceback
+        print(f"arcmax: numerical failure: {err}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

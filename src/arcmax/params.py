@@ -103,8 +103,9 @@ def make_medium(
     g : float, default 1
         Gravity, ``g > 0``, m/s^2.
     p : float, optional
-        Velocity exponent; required for ``power`` (``p > 0``).  For the named models it may be
-        omitted or must equal the model's own exponent.
+        Velocity exponent; required for ``power``, within :data:`P_RANGE` (0.25 to 4: below
+        that, strong drag takes the descent beyond the method's panels).  For the named
+        models it may be omitted or must equal the model's own exponent.
 
     Returns
     -------
@@ -133,6 +134,11 @@ def make_medium(
         p_ = _real("p", p)
         if p_ <= 0:
             raise ValueError(f"p must be > 0 for model 'power', got {p!r}")
+        if not P_RANGE[0] <= p_ <= P_RANGE[1]:
+            raise ValueError(
+                f"p must lie in [{P_RANGE[0]:g}, {P_RANGE[1]:g}] for model 'power', the range "
+                f"over which the accuracy is promised and tested; got {p!r}"
+            )
     else:
         if p is not None and not (model == "vacuum" or _real("p", p) == fixed):
             raise ValueError(
@@ -155,8 +161,23 @@ def make_medium(
 def check_angles(theta_rad: ArrayLike, name: str = "theta_rad") -> NDArray[np.float64]:
     """Return launch angles as a 1-D float array, checking ``0 < theta <= pi/2``.
 
-    Angles within a few ulps above ``pi/2`` (as from ``numpy.deg2rad(90)``) are accepted and
-    taken as the vertical throw.
+    Parameters
+    ----------
+    theta_rad : array_like
+        Launch angles, radians: a scalar or a non-empty 1-D sequence of finite reals.
+    name : str
+        The argument's name, for the error message.
+
+    Returns
+    -------
+    numpy.ndarray
+        The angles; values within a few ulps above ``pi/2`` (as from ``numpy.deg2rad(90)``)
+        are accepted and set to ``pi/2``, the vertical throw.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument and the first offending value.
     """
     try:
         arr = np.asarray(theta_rad, dtype=np.float64)

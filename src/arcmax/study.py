@@ -73,6 +73,11 @@ def canonical_float(value: float) -> float:
     return float(canonical_number(value))
 
 
+#: Most angles one sweep may hold: far beyond any study's need, and it keeps a typo in the
+#: step (1e-9) from building a grid of 10^11 angles before any job starts.
+MAX_ANGLES = 100_000
+
+
 def angle_grid_deg(start: float, stop: float, step: float) -> tuple[float, ...]:
     """The swept angles in degrees: ``start + k step`` for ``k = 0..K``, stop included.
 
@@ -82,8 +87,9 @@ def angle_grid_deg(start: float, stop: float, step: float) -> tuple[float, ...]:
     Raises
     ------
     ConfigError
-        If the range is not inside (0, 90], if ``start > stop``, if ``step <= 0`` or if
-        ``stop`` is not ``start`` plus a whole number of steps.
+        If the range is not inside (0, 90], if ``start > stop``, if ``step <= 0``, if ``stop``
+        is not ``start`` plus a whole number of steps, or if there would be more than
+        :data:`MAX_ANGLES` angles.
     """
     for key, value in (("start", start), ("stop", stop)):
         if not 0.0 < value <= 90.0:
@@ -97,6 +103,12 @@ def angle_grid_deg(start: float, stop: float, step: float) -> tuple[float, ...]:
             f"angles.start = {start!r} with angles.stop = {stop!r}: start must be <= stop"
         )
     count = round((stop - start) / step)
+    if count + 1 > MAX_ANGLES:
+        raise ConfigError(
+            f"angles.step = {step!r}: gives {count + 1} angles from {start!r} to {stop!r}; "
+            f"at most {MAX_ANGLES} are allowed "
+            f"(use a step >= {(stop - start) / (MAX_ANGLES - 1):.3g})"
+        )
     if abs(start + count * step - stop) > _ANGLE_CLOSURE_RTOL * max(1.0, abs(stop)):
         raise ConfigError(
             f"angles.stop = {stop!r}: must be angles.start ({start!r}) plus a whole number of "
@@ -531,6 +543,8 @@ def load_study(
         float(angles_cfg["start"]), float(angles_cfg["stop"]), float(angles_cfg["step"])
     )
     degrees = tuple(int(d) for d in config["fit"]["degrees"])
+    if not degrees:
+        raise ConfigError("fit.degrees = []: must list at least 1 polynomial degree (>= 1)")
     for i, degree in enumerate(degrees):
         if degree >= len(angles):
             raise ConfigError(

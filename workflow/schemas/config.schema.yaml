@@ -96,6 +96,7 @@ properties:
         items:
           type: integer
           minimum: 1
+        minItems: 1
         uniqueItems: true
         default: [3, 5, 8]
     default: {}

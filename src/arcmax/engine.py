@@ -67,8 +67,18 @@ def dimensionless_flight(medium: Medium, theta: np.ndarray) -> Flight:
 def evaluate(medium: Medium, theta: np.ndarray) -> dict[str, np.ndarray]:
     """The sweep quantities in physical units for checked angles ``theta``.
 
-    Returns a dict with ``arc_length`` and ``range`` (m), ``flight_time`` (s),
-    ``max_height`` (m), ``impact_speed`` (m/s) and ``impact_angle_deg``.
+    Parameters
+    ----------
+    medium : Medium
+        A validated launch problem (:func:`arcmax.params.make_medium`).
+    theta : numpy.ndarray
+        Launch angles, radians, already checked by :func:`arcmax.params.check_angles`.
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``arc_length`` and ``range`` (m), ``flight_time`` (s), ``max_height`` (m),
+        ``impact_speed`` (m/s) and ``impact_angle_deg``; relative error <= :data:`ACCURACY`.
     """
     flight = dimensionless_flight(medium, np.asarray(theta, dtype=float))
     length, time = medium.length_scale, medium.time_scale

@@ -22,10 +22,12 @@ Arc length: with the slope ``S = tan phi`` as variable, the horizontal velocity 
 
     L = \\int_{S_f}^{S_0}\\frac{\\sqrt{1+S^2}}{m^2}\\,dS
       = \\frac{1 - v_f}{\\beta} + \\frac{\\operatorname{asinh}S_0 - \\operatorname{asinh}S_f}
-        {\\beta^2} - \\frac{a}{c\\,\\beta^2\\rho}
-        \\ln\\frac{\\beta c + a s + c\\rho}{\\beta u_f + a S_f u_f/c + c\\rho v_f/ ...}
+        {\\beta^2} - \\frac{A}{\\beta^2\\rho}
+        \\ln\\frac{\\beta c + A s + \\rho}{\\beta u_f + A v_{y,f} + \\rho v_f},
 
-(elementary; evaluated in the cancellation-free form in :func:`_arc_length`).  The last two
+with ``A = (1 + beta s)/c``, ``rho = sqrt(A^2 + beta^2)``, ``u_f, v_{y,f}, v_f`` the
+horizontal, vertical and total speed at landing (elementary; evaluated in the
+cancellation-free form of :func:`_arc_length`).  The last two
 terms are each of order ``1/beta^2`` while ``L = O(1)``, so the closed form loses about
 ``log10(1/beta^2)`` digits and is used only where ``beta`` and the angle are large enough:
 :func:`closed_form_ok`.  Elsewhere the engine uses the hodograph quadrature with ``p = 1``.
@@ -81,7 +83,21 @@ def _h2(x: np.ndarray) -> np.ndarray:
 
 
 def flight_time(s: np.ndarray, beta: float) -> np.ndarray:
-    """Dimensionless flight time: ``u = beta T`` from ``u q(u) = beta s / (1 + beta s)``."""
+    """Dimensionless flight time under linear drag (``v0 = g = 1``).
+
+    Parameters
+    ----------
+    s : numpy.ndarray
+        ``sin theta`` of the launch angles.
+    beta : float
+        Drag number ``n v0 / g > 0``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``T`` in units of ``v0/g``: ``u = beta T`` solves ``u q(u) = beta s / (1 + beta s)``,
+        started from Lambert W and polished by Newton to a relative error of a few ulps.
+    """
     a = 1.0 + beta * s
     target = beta * s / a
     guess = np.real(a + lambertw(-a * np.exp(-a), 0))

@@ -25,8 +25,29 @@ def brent(
 ) -> float:
     """A root of ``f`` in ``[a, b]``, where ``f(a)`` and ``f(b)`` differ in sign.
 
-    Stops when the bracket is below ``xtol + rtol |x|``; raises ``ValueError`` without a sign
-    change and ``RuntimeError`` after ``maxiter`` steps.
+    Parameters
+    ----------
+    f : callable
+        Scalar function of one float.
+    a, b : float
+        The bracket.
+    xtol, rtol : float
+        Absolute and relative tolerance on the root: it stops when the bracket is below
+        ``xtol + rtol |x|`` (plus a few ulps).
+    maxiter : int
+        Most evaluations.
+
+    Returns
+    -------
+    float
+        The root, within the tolerance.
+
+    Raises
+    ------
+    ValueError
+        Without a sign change on the bracket.
+    RuntimeError
+        After ``maxiter`` steps.
     """
     fa, fb = f(a), f(b)
     if fa == 0.0:

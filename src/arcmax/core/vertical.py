@@ -44,7 +44,20 @@ def _speed_integral(f, v_hi: float, p: float) -> float:
 
 
 def vertical_flight(beta: float, p: float) -> Flight:
-    """Flight of the vertical throw (one angle) for ``beta > 0``, ``p > 0``."""
+    """Flight of the vertical throw (one angle).
+
+    Parameters
+    ----------
+    beta : float
+        Drag number ``n v0^p / g > 0``.
+    p : float
+        Velocity exponent ``> 0``.
+
+    Returns
+    -------
+    Flight
+        One entry, in units ``v0 = g = 1``; see the module docstring for method and accuracy.
+    """
     if p == 2.0:
         r = np.sqrt(beta)
         height = np.log1p(beta) / (2.0 * beta)

@@ -194,6 +194,24 @@ def read_optimum(path: str | os.PathLike[str]) -> dict[str, Any]:
     return json.loads(Path(path).read_text())
 
 
+def read_points(
+    points: Sequence[Mapping[str, Any]],
+    sweep_paths: Sequence[str | os.PathLike[str]],
+    optimum_paths: Sequence[str | os.PathLike[str]],
+) -> tuple[list[GridPoint], list[pd.DataFrame], list[dict[str, Any]]]:
+    """The grid points of a study-wide job with their sweeps and refined optima, in order.
+
+    ``points`` are the rule's point parameters (model, n, v0, p), aligned with the paths.
+    """
+    from arcmax.study import make_point
+
+    return (
+        [make_point(**pt) for pt in points],
+        [read_sweep(path)[0] for path in sweep_paths],
+        [read_optimum(path) for path in optimum_paths],
+    )
+
+
 def partitioning() -> Any:
     """The Hive partitioning of a sweeps folder, with float partition columns."""
     import pyarrow as pa

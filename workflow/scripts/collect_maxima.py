@@ -11,13 +11,10 @@ def main(smk) -> None:
 
     exit_on_sigterm()
 
-    from arcmax.datasets import maxima_table, read_optimum, read_sweep
+    from arcmax.datasets import maxima_table, read_points
     from arcmax.io import write_table
-    from arcmax.study import make_point
 
-    points = [make_point(**pt) for pt in smk.params.points]
-    sweeps = [read_sweep(path)[0] for path in smk.input.sweeps]
-    optima = [read_optimum(path) for path in smk.input.optima]
+    points, sweeps, optima = read_points(smk.params.points, smk.input.sweeps, smk.input.optima)
     maxima = maxima_table(points, smk.params.g, sweeps, optima, smk.params.degrees)
     write_table(maxima, smk.output.parquet)
     write_table(maxima, smk.output.csv)

@@ -11,14 +11,11 @@ def main(smk) -> None:
 
     exit_on_sigterm()
 
-    from arcmax.datasets import read_optimum, read_sweep
+    from arcmax.datasets import read_points
     from arcmax.fit import fit_table
     from arcmax.io import write_table
-    from arcmax.study import make_point
 
-    points = [make_point(**pt) for pt in smk.params.points]
-    sweeps = [read_sweep(path)[0] for path in smk.input.sweeps]
-    optima = [read_optimum(path) for path in smk.input.optima]
+    points, sweeps, optima = read_points(smk.params.points, smk.input.sweeps, smk.input.optima)
     fits = fit_table(points, smk.params.g, sweeps, optima, smk.params.degrees)
     write_table(fits, smk.output.parquet)
     write_table(fits, smk.output.csv)

@@ -11,13 +11,10 @@ def main(smk) -> None:
 
     exit_on_sigterm()
 
-    from arcmax.datasets import read_optimum, read_sweep
+    from arcmax.datasets import read_points
     from arcmax.plots import arc_length_figures, save_all
-    from arcmax.study import make_point
 
-    media = [make_point(**pt) for pt in smk.params.media]
-    sweeps = [read_sweep(path)[0] for path in smk.input.sweeps]
-    optima = [read_optimum(path) for path in smk.input.optima]
+    media, sweeps, optima = read_points(smk.params.media, smk.input.sweeps, smk.input.optima)
     figures = arc_length_figures(media, smk.params.g, sweeps, optima, smk.params.degrees)
     save_all(figures, [*smk.output.png, *smk.output.pdf])
     print(f"wrote {len(figures)} figures")

@@ -85,6 +85,9 @@ def save_figure(fig: Figure, paths: Sequence[str | os.PathLike[str]]) -> None:
         metadata = {"png": PNG_METADATA, "pdf": PDF_METADATA}.get(fmt)
         with atomic_output(path) as tmp:
             fig.savefig(tmp, format=fmt, metadata=metadata)
+        # The first save has laid the figure out; keep that layout for the other formats
+        # rather than solving it again (a quarter of a plot job's time).
+        fig.set_layout_engine("none")
     plt.close(fig)
 
 

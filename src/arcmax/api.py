@@ -255,8 +255,8 @@ def optimum(
     Under strong drag the optimum approaches 90 degrees (after a slight dip below the vacuum
     value at weak drag for ``p <= 1``).  ``L(theta)`` is even about the vertical, so 90 degrees
     is always stationary; for linear drag beyond ``beta ~ 25`` (``p = 0.5``: ``beta ~ 3``) the
-    maximum lies within 1e-3 degrees of it and, further on, closer than 1e-7 degrees, where
-    exactly 90 is returned.
+    maximum lies within 1e-3 degrees of it and, further on, within the reported resolution of
+    it; exactly 90 is returned when no angle down to 1e-7 degrees below beats the vertical.
     """
     medium = make_medium(model, n=n, v0=v0, g=g, p=p)
     theta, uncertainty = _stationary_maximum(medium)

@@ -122,9 +122,14 @@ def _arc_length(medium: Medium, theta: np.ndarray) -> np.ndarray:
     return evaluate(medium, theta)["arc_length"]
 
 
+def _diff_step(theta: float) -> float:
+    """The difference step at ``theta``: :data:`_DIFF_STEP`, kept inside ``(0, pi/2)``."""
+    return min(_DIFF_STEP, 0.25 * (np.pi / 2 - theta), 0.25 * theta)
+
+
 def _arc_length_slope(medium: Medium, theta: float) -> float:
     """dL/dtheta by the five-point central difference (error O(h^4))."""
-    h = min(_DIFF_STEP, 0.25 * (np.pi / 2 - theta), 0.25 * theta)
+    h = _diff_step(theta)
     f = _arc_length(medium, theta + h * np.array([-2.0, -1.0, 1.0, 2.0]))
     return float((f[0] - 8.0 * f[1] + 8.0 * f[2] - f[3]) / (12.0 * h))
 
@@ -137,7 +142,7 @@ def _stationary_maximum(medium: Medium) -> tuple[float, float]:
         return _near_vertical_maximum(medium)
     theta = _interior_root(medium, k)
     # A slope error of a few ulps of L over the difference step, over the curvature.
-    h = min(_DIFF_STEP, 0.25 * (np.pi / 2 - theta), 0.25 * theta)
+    h = _diff_step(theta)
     f = _arc_length(medium, theta + h * np.array([-1.0, 0.0, 1.0]))
     curvature = abs(f[0] - 2.0 * f[1] + f[2]) / h**2
     noise = 16.0 * np.finfo(float).eps * f[1] / h

@@ -279,7 +279,7 @@ def hodograph_flight(theta: np.ndarray, beta: float, p: float) -> Flight:
                 drop_nodes[lands],
                 height[idx],
             )
-            _finish(out, idx, total[:, idx] + part[:3], height[idx], v_f, z_f)
+            _finish(out, idx, total[:, idx] + part[:3], v_f, z_f)
         go = ~lands
         idx = active[go]
         total[:, idx] += sums[:3, go]
@@ -305,9 +305,8 @@ def gudermannian(z: np.ndarray) -> np.ndarray:
     return 2.0 * np.arctan(np.tanh(0.5 * z))
 
 
-def _finish(
-    out: Flight, idx: np.ndarray, totals: np.ndarray, height: np.ndarray, v_f, z_f
-) -> None:
+def _finish(out: Flight, idx: np.ndarray, totals: np.ndarray, v_f, z_f) -> None:
+    """Store landed angles: ``totals`` = arc length, time, range; impact speed and ``z``."""
     out.arc_length[idx] = totals[0]
     out.flight_time[idx] = totals[1]
     out.range[idx] = totals[2]
@@ -322,8 +321,4 @@ def _tail(out, idx, totals, height, drop, z_c, v_t) -> None:
     z_f = z_c + dz
     # int sech z dz from z_c to z_f = 2 (atan e^{-z_c} - atan e^{-z_f})
     sech_int = 2.0 * (np.arctan(np.exp(-z_c)) - np.arctan(np.exp(-z_f)))
-    out.arc_length[idx] = totals[0] + rest
-    out.flight_time[idx] = totals[1] + dz * v_t
-    out.range[idx] = totals[2] + v_t * v_t * sech_int
-    out.impact_speed[idx] = v_t
-    out.impact_angle[idx] = gudermannian(z_f)
+    _finish(out, idx, totals + np.stack([rest, dz * v_t, v_t * v_t * sech_int]), v_t, z_f)

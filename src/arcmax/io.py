@@ -68,7 +68,8 @@ def atomic_output(final: str | os.PathLike[str]) -> Iterator[Path]:
     """Context manager: yield a temporary path, rename it onto ``final`` on success.
 
     On any exception (including ``KeyboardInterrupt`` and the ``SystemExit`` that
-    :func:`exit_on_sigterm` raises) the temporary file is removed and ``final`` is untouched.
+    :func:`arcmax.job.exit_on_sigterm` raises) the temporary file is removed and ``final``
+    is untouched.
 
     Examples
     --------
@@ -81,21 +82,6 @@ def atomic_output(final: str | os.PathLike[str]) -> Iterator[Path]:
         os.replace(tmp, target)
     finally:
         tmp.unlink(missing_ok=True)
-
-
-def exit_on_sigterm() -> None:
-    """Turn SIGTERM into ``SystemExit(143)`` so that ``finally`` blocks remove temporary files.
-
-    Python's default SIGTERM action ends the process without unwinding; scripts of the
-    pipeline call this first so that an interrupted job cleans up after itself.
-    """
-    import signal
-    import sys
-
-    def _raise(signum: int, _frame: object) -> None:
-        sys.exit(128 + signum)
-
-    signal.signal(signal.SIGTERM, _raise)
 
 
 def write_table(

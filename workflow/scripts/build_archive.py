@@ -1,16 +1,13 @@
 """Pack the study as a Workflow Run RO-Crate: results, config, software, data card, workflow."""
 
 import os
-import sys
 
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.archive import build_study_archive
 

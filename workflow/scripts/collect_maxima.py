@@ -1,15 +1,11 @@
 """Collect one row per grid point: refined optimum, grid maximum and fit maxima."""
 
-import sys
-
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.datasets import iter_shards, maxima_table
     from arcmax.io import write_table

@@ -1,15 +1,11 @@
 """Write the study's Findings section (issue 9) from its maxima table and the engine."""
 
-import sys
-
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from pathlib import Path
 

@@ -1,15 +1,11 @@
 """Fit polynomials of the configured degrees to every sweep."""
 
-import sys
-
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.datasets import iter_shards
     from arcmax.fit import fit_table

@@ -1,15 +1,11 @@
 """Figures 5-7 and 9: arc length against launch angle, and the polynomial fits."""
 
-import sys
-
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.datasets import read_points
     from arcmax.plots import arc_length_figures, save_all

@@ -1,17 +1,14 @@
 """Figure 8, theta* against beta, the theta*(p, beta) map, arc vs range optimum, and the
 maxima table as HTML for the report, from the maxima table."""
 
-import sys
 from pathlib import Path
 
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     import pandas as pd
 

@@ -1,15 +1,11 @@
 """Figures 2-4: trajectories in each medium against vacuum."""
 
-import sys
-
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.plots import save_all, trajectory_figures
     from arcmax.study import make_point

@@ -3,17 +3,14 @@
 Lean on purpose: it imports the engine and pyarrow, never pandas or matplotlib.
 """
 
-import sys
 import time
 
 
 def main(smk) -> None:
     """Run the job described by the ``snakemake`` object ``smk``."""
-    sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
+    from arcmax.job import start_job
 
-    from arcmax.io import exit_on_sigterm
-
-    exit_on_sigterm()
+    start_job(smk)
 
     from arcmax.datasets import write_shard
     from arcmax.study import make_point

@@ -1,0 +1,69 @@
+"""The start of every pipeline job (arcmax.job): log, thread budget, SIGTERM."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+
+def run(code: str, tmp_path) -> subprocess.CompletedProcess:
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    return subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(code)],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def test_start_job_logs_and_limits_threads_before_numpy(tmp_path):
+    done = run(
+        """
+        import os, sys, types
+        from arcmax.job import THREAD_VARIABLES, start_job
+        start_job(types.SimpleNamespace(log=["job.log"], threads=3))
+        print("to the log")
+        import numpy
+        sys.__stdout__.write(",".join(os.environ[name] for name in THREAD_VARIABLES))
+        """,
+        tmp_path,
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == ",".join(["3"] * 5)
+    assert (tmp_path / "job.log").read_text() == "to the log\n"
+
+
+def test_limit_threads_refuses_after_numpy(tmp_path):
+    done = run(
+        """
+        import numpy
+        from arcmax.job import limit_threads
+        limit_threads(1)
+        """,
+        tmp_path,
+    )
+    assert done.returncode != 0
+    assert "must run before numpy is imported" in done.stderr
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+def test_sigterm_unwinds_finally_blocks(tmp_path):
+    done = run(
+        f"""
+        import os, types
+        from arcmax.job import start_job
+        start_job(types.SimpleNamespace(log=["job.log"], threads=1))
+        try:
+            os.kill(os.getpid(), {int(signal.SIGTERM)})
+        finally:
+            open("cleaned", "w").close()
+        """,
+        tmp_path,
+    )
+    assert done.returncode == 128 + signal.SIGTERM
+    assert (tmp_path / "cleaned").exists()

@@ -1,8 +1,9 @@
 """Pipeline benchmark: whole studies from clean, against the engine alone on the same points.
 
 Run as ``uv run python benchmarks/pipeline.py`` (about 10^2, 10^3, 10^4 and 10^5 points, plus
-the paper's study), or small with ``--max-points 1000``.  For each study, in one run on this
-machine:
+the paper's study), or small with ``--max-points 1000``, after ``uv sync --compile-bytecode``
+(recorded as ``bytecode``: without it every job compiles its imports afresh).  For each study,
+in one run on this machine:
 
 - a copy of the workflow (``Snakefile``, ``workflow/``, ``config/``, ``profiles/``,
   ``uv.lock``) in a temporary folder, and a study of power-law drag over ``p`` x ``n`` (``v0 =
@@ -13,7 +14,7 @@ machine:
   the rules' ``benchmark:`` files), and the time per point;
 - the engine alone on the same points in this one process: ``arcmax.datasets.compute_shard``
   of all points, the numerics a shard job runs, without Snakemake, files or study-wide jobs.
-  ``--engine-sample K`` times K evenly spaced points instead and scales to all points
+  ``--engine-sample K`` times K points drawn at random (seeded) instead and scales to all points
   (recorded as ``engine_points_timed``).
 
 It prints a table and writes ``benchmarks/pipeline.json``.  The targets (issue 7): 10^4
@@ -29,6 +30,7 @@ import json
 import math
 import os
 import platform
+import random
 import re
 import shutil
 import subprocess
@@ -100,16 +102,21 @@ def job_stats(output: str) -> dict[str, int]:
 
 
 def peak_memory(project: Path, study: str) -> dict[str, dict[str, float]]:
-    """Per rule: jobs, largest max_rss (MB) and longest wall time (s) of its benchmark files."""
+    """Per rule: jobs, largest max_rss (MB), longest and summed wall time and summed CPU time
+    (s) of its jobs' benchmark files."""
     out: dict[str, dict[str, float]] = {}
     for path in sorted((project / "logs" / study).rglob("*.benchmark.tsv")):
         rule = path.relative_to(project / "logs" / study).parts[0].removesuffix(".benchmark.tsv")
         with path.open() as handle:
             row = next(csv.DictReader(handle, delimiter="\t"))
-        entry = out.setdefault(rule, {"jobs": 0, "max_rss_mb": 0.0, "max_s": 0.0})
+        entry = out.setdefault(
+            rule, {"jobs": 0, "max_rss_mb": 0.0, "max_s": 0.0, "sum_s": 0.0, "sum_cpu_s": 0.0}
+        )
         entry["jobs"] += 1
         entry["max_rss_mb"] = max(entry["max_rss_mb"], float(row["max_rss"]))
         entry["max_s"] = max(entry["max_s"], float(row["s"]))
+        entry["sum_s"] = round(entry["sum_s"] + float(row["s"]), 3)
+        entry["sum_cpu_s"] = round(entry["sum_cpu_s"] + float(row["cpu_time"]), 3)
     return out
 
 
@@ -124,8 +131,9 @@ def engine_only(config: dict, sample: int | None) -> tuple[float, int]:
     ]
     total = len(points)
     if sample and sample < total:
-        step = total / sample
-        points = [points[int(k * step)] for k in range(sample)]
+        # A seeded random sample: a strided one aliases with the grid's order (every 5th
+        # point of an n-major grid of 50 p values holds only 10 of them).
+        points = random.Random(0).sample(points, sample)
     points.sort(key=lambda pt: (pt.n, pt.v0, pt.p))
     angles = angle_grid_deg(ANGLES["start"], ANGLES["stop"], ANGLES["step"])
     start = time.perf_counter()
@@ -135,6 +143,16 @@ def engine_only(config: dict, sample: int | None) -> tuple[float, int]:
     return elapsed * total / len(points), len(points)
 
 
+def bytecode_state() -> str:
+    """Whether the environment's packages are byte-compiled: without it (e.g. with
+    ``PYTHONDONTWRITEBYTECODE`` set and no ``uv sync --compile-bytecode``) every job compiles
+    its imports afresh, about 3 s a process."""
+    import snakemake
+
+    cached = any((Path(snakemake.__file__).parent / "__pycache__").glob("*.pyc"))
+    return "compiled" if cached else "not compiled (run uv sync --compile-bytecode)"
+
+
 def run_study(root: Path, name: str, config: dict | None, cores: int, sample: int | None) -> dict:
     project = make_project(root / name)
     args = ["--cores", str(cores)]
@@ -142,6 +160,7 @@ def run_study(root: Path, name: str, config: dict | None, cores: int, sample: in
         (project / "bench.yaml").write_text(yaml.safe_dump(config))
         args += ["--configfile", "bench.yaml"]
     study = name if config is not None else "paper"
+    load_before = os.getloadavg()[0]
     dry_s, dry = snakemake(project, "-n", *args)
     jobs = job_stats(dry.stdout + dry.stderr)
     # --keep-going: a figure whose builder is missing must not stop the timing of the rest.
@@ -149,6 +168,7 @@ def run_study(root: Path, name: str, config: dict | None, cores: int, sample: in
     failed = sorted(set(re.findall(r"Error in rule (\w+):", run.stderr)))
     record: dict = {
         "study": study,
+        "load_average_before": round(load_before, 2),
         "returncode": run.returncode,
         "failed_rules": failed,
         "dry_run_s": round(dry_s, 3),
@@ -199,6 +219,7 @@ def main() -> None:
             print(json.dumps(results[-1]), flush=True)
     record = {
         "cores": args.cores,
+        "bytecode": bytecode_state(),
         "cpu_count": os.cpu_count(),
         "python": platform.python_version(),
         "machine": platform.machine(),
@@ -207,6 +228,10 @@ def main() -> None:
         "load_average_at_end": os.getloadavg(),
         "results": results,
     }
+    per_point = {r["points"]: r["s_per_point"] for r in results if "points" in r}
+    if 1_000 in per_point and max(per_point) > 1_000:
+        spread = [v for k, v in per_point.items() if k >= 1_000]
+        record["per_point_spread_from_1e3"] = max(spread) / min(spread)
     args.output.write_text(json.dumps(record, indent=2) + "\n")
     print("\n| study | points | jobs | DAG s | wall s | ms/point | engine s | ratio | peak MB |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")

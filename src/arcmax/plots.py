@@ -593,9 +593,20 @@ def reference_theta_max(
     table with ``beta`` and ``theta_max_deg``; betas the engine refuses or cannot solve are
     left out (and printed), never filled in.
     """
+    betas = np.asarray(betas, dtype=float)
+    key = (model, float(p), objective, betas.tobytes())
+    if key not in _REFERENCE_CACHE:  # Figs. 10 and 12 draw the same arc-length curves
+        _REFERENCE_CACHE[key] = _reference_theta_max(model, p, betas, objective)
+    return _REFERENCE_CACHE[key].copy()
+
+
+#: The reference curves computed in this process, by (model, p, objective, betas).
+_REFERENCE_CACHE: dict[tuple, pd.DataFrame] = {}
+
+
+def _reference_theta_max(model: str, p: float, betas: np.ndarray, objective: str) -> pd.DataFrame:
     from arcmax.api import optima
 
-    betas = np.asarray(betas, dtype=float)
     kwargs: dict[str, Any] = {"p": p} if model == "power" else {}
     try:
         out = optima(model, n=betas, v0=1.0, g=1.0, objective=objective, **kwargs)

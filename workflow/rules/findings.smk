@@ -35,6 +35,9 @@ rule findings:
         ),
     log:
         "logs/{study}/findings.log",
+    benchmark:
+        "logs/{study}/findings.benchmark.tsv"
+    priority: 2
     conda:
         "../envs/arcmax.yaml"
     threads: 1

@@ -56,8 +56,6 @@ import warnings
 import numpy as np
 from scipy.optimize import curve_fit
 
-from arcmax.science.engine_map import model_args
-
 #: Offsets from the vertical (radians) at which L is sampled for the near-vertical
 #: coefficients: large enough that L(delta) - L(90) ~ delta^2 beta^(-2/p) stays far above L's
 #: 1e-15 resolution, small enough that the O(delta^4) terms are tiny (they are fitted too).
@@ -82,21 +80,33 @@ def near_vertical(p: float, beta: float) -> dict[str, float]:
     ``delta_star_deg = degrees(exp(C / U2 - 1/2))`` (NaN where ``C >= 0``: then 90 degrees is
     a minimum and the maximum is not near the vertical).
     """
-    from arcmax.api import sweep_arrays
+    return near_vertical_many([p], [beta])[0]
 
+
+def near_vertical_many(ps, betas) -> list[dict[str, float]]:
+    """:func:`near_vertical` at each pair ``(ps[i], betas[i])``, the engine's arc lengths of
+    all pairs in one batch (:func:`arcmax.science.engine_map.arc_length_pairs`)."""
+    from arcmax.science.engine_map import arc_length_pairs
+
+    ps, betas = (np.atleast_1d(x).astype(float) for x in np.broadcast_arrays(ps, betas))
     d = NEAR_VERTICAL_DELTAS
     theta = np.concatenate([[np.pi / 2], np.pi / 2 - d])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        arc = sweep_arrays(theta_rad=theta, n=float(beta), **model_args(p))["arc_length"]
-    y = (arc[1:] - arc[0]) / d**2
+        arcs = arc_length_pairs(
+            np.repeat(ps, theta.size), np.repeat(betas, theta.size), np.tile(theta, ps.size)
+        ).reshape(ps.size, theta.size)
     logs = np.log(1.0 / d)
     free = np.stack([logs, np.ones_like(d), d**2 * logs, d**2], axis=1)
-    u2_fit = float(np.linalg.lstsq(free, y, rcond=None)[0][0])
-    u2 = apex_speed_squared(p, beta)
-    c = float(np.linalg.lstsq(free[:, 1:], y - u2 * logs, rcond=None)[0][0])
-    delta = math.exp(c / u2 - 0.5) if c < 0 else float("nan")
-    return {"u2_fit": u2_fit, "u2": u2, "C": c, "delta_star_deg": math.degrees(delta)}
+    out = []
+    for p, beta, arc in zip(ps.tolist(), betas.tolist(), arcs, strict=True):
+        y = (arc[1:] - arc[0]) / d**2
+        u2_fit = float(np.linalg.lstsq(free, y, rcond=None)[0][0])
+        u2 = apex_speed_squared(p, beta)
+        c = float(np.linalg.lstsq(free[:, 1:], y - u2 * logs, rcond=None)[0][0])
+        delta = math.exp(c / u2 - 0.5) if c < 0 else float("nan")
+        out.append({"u2_fit": u2_fit, "u2": u2, "C": c, "delta_star_deg": math.degrees(delta)})
+    return out
 
 
 def _fit_with_error(f, x, y, p0, drop_half=True):
@@ -186,25 +196,37 @@ def strong_drag_law(p: float, betas: np.ndarray, theta_deg: np.ndarray, exponent
 def law_data(p: float, betas: np.ndarray) -> dict[str, np.ndarray]:
     """``theta*`` at ``betas`` for the law fits, with where each value comes from.
 
-    The engine's ``theta*`` (one batched :func:`arcmax.optima` call over all ``betas``) and,
-    where the near-vertical law applies (``delta*`` below :data:`NEAR_VERTICAL_MAX_RAD`),
-    also the law's ``delta*`` and ``E = ln delta*``; these extend past the engine's
-    resolution.
+    The engine's ``theta*`` and, where the near-vertical law applies (``delta*`` below
+    :data:`NEAR_VERTICAL_MAX_RAD`), also the law's ``delta*`` and ``E = ln delta*``; these
+    extend past the engine's resolution.  :func:`law_data_many` of one exponent.
     """
-    from arcmax.api import optima
-    from arcmax.science.engine_map import model_args
+    return law_data_many({p: betas})[p]
 
-    b = np.sort(np.asarray(betas, dtype=float))
+
+def law_data_many(betas_by_p: dict[float, np.ndarray]) -> dict[float, dict[str, np.ndarray]]:
+    """:func:`law_data` for each exponent ``p`` and its betas, the engine's optima and
+    near-vertical arcs of all of them in one batch each (sorted by beta within each p)."""
+    from arcmax.science.engine_map import optima_pairs
+
+    sorted_betas = {p: np.sort(np.asarray(b, dtype=float)) for p, b in betas_by_p.items()}
+    ps = np.concatenate([np.full(b.size, p, dtype=float) for p, b in sorted_betas.items()])
+    betas = np.concatenate(list(sorted_betas.values()))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        best = optima(n=b, v0=1.0, **model_args(p))
-    rows = {k: [] for k in ("beta", "theta_deg", "uncertainty_deg", "nv_delta_deg", "E")}
-    for beta, t, u in zip(
-        b, best["theta_max_deg"], best["theta_max_uncertainty_deg"], strict=True
-    ):
-        nv = near_vertical(p, float(beta))
-        dl = nv["delta_star_deg"]
-        e = math.log(math.radians(dl)) if dl == dl and dl > 0 else float("nan")
-        for k, v in zip(rows, (float(beta), float(t), float(u), dl, e), strict=True):
-            rows[k].append(v)
-    return {k: np.array(v) for k, v in rows.items()}
+        best = optima_pairs(ps, betas)
+    laws = near_vertical_many(ps, betas)
+    out, start = {}, 0
+    for p, b in sorted_betas.items():
+        part = slice(start, start + b.size)
+        start += b.size
+        delta = np.array([law["delta_star_deg"] for law in laws[part]])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            e = np.where(delta > 0, np.log(np.radians(delta)), np.nan)
+        out[p] = {
+            "beta": b,
+            "theta_deg": best["theta_max_deg"][part],
+            "uncertainty_deg": best["theta_max_uncertainty_deg"][part],
+            "nv_delta_deg": delta,
+            "E": e,
+        }
+    return out

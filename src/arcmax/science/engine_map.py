@@ -26,6 +26,62 @@ def model_args(p: float) -> dict:
     return {"model": "power", "p": float(p)}
 
 
+def optima_pairs(ps, betas, objective: str = "arc_length") -> dict[str, np.ndarray]:
+    """The engine's optima at many ``(p[i], beta[i])`` pairs, ``v0 = g = 1`` (``n = beta``).
+
+    ``ps`` and ``betas`` broadcast to one 1-D shape.  One batched :func:`arcmax.api.optima`
+    call per model, not per pair or per p: ``p = 1`` and ``p = 2`` go to the linear and
+    quadratic models (as :func:`model_args`), every other exponent to one ``"power"`` call
+    with ``p`` per point.  Returns ``theta_max_deg`` and ``theta_max_uncertainty_deg``
+    (degrees), aligned with the pairs; accuracy as :func:`arcmax.optimum`.
+
+    Raises
+    ------
+    ValueError
+        As :func:`arcmax.api.optima`, for a pair out of range.
+    """
+    from arcmax.api import optima
+
+    ps, betas = (np.atleast_1d(x).astype(float) for x in np.broadcast_arrays(ps, betas))
+    theta = np.full(ps.shape, np.nan)
+    uncertainty = np.full(ps.shape, np.nan)
+    for model, sel in _by_model(ps):
+        kwargs = {"p": ps[sel]} if model == "power" else {}
+        out = optima(model, n=betas[sel], v0=1.0, g=1.0, objective=objective, **kwargs)
+        theta[sel] = out["theta_max_deg"]
+        uncertainty[sel] = out["theta_max_uncertainty_deg"]
+    return {"theta_max_deg": theta, "theta_max_uncertainty_deg": uncertainty}
+
+
+def arc_length_pairs(ps, betas, theta_rad) -> np.ndarray:
+    """The engine's arc length at elementwise ``(p[i], beta[i], theta[i])``, ``v0 = g = 1``.
+
+    The three broadcast to one 1-D shape (``theta`` in radians, ``0 < theta <= pi/2``,
+    ``0 <= beta <= 1e6``, ``0.25 <= p <= 4``, not checked here); one engine call
+    (:func:`arcmax.engine.dimensionless_flights`) per model, as :func:`optima_pairs`.
+    Relative accuracy :data:`arcmax.engine.ACCURACY`.
+    """
+    from arcmax.engine import dimensionless_flights
+
+    arrays = np.broadcast_arrays(ps, betas, theta_rad)
+    ps, betas, theta = (np.atleast_1d(x).astype(float) for x in arrays)
+    arc = np.full(ps.shape, np.nan)
+    for model, sel in _by_model(ps):
+        exponent = ps[sel] if model == "power" else float(ps[sel][0])
+        arc[sel] = dimensionless_flights(model, exponent, betas[sel], theta[sel]).arc_length
+    return arc
+
+
+def _by_model(ps: np.ndarray):
+    """``(model, mask)`` of the non-empty groups of exponents ``ps``, as :func:`model_args`."""
+    linear, quadratic = ps == 1.0, ps == 2.0
+    for model, sel in (("linear", linear), ("quadratic", quadratic)):
+        if sel.any():
+            yield model, sel
+    if (power := ~(linear | quadratic)).any():
+        yield "power", power
+
+
 def theta_max(p: float, beta: float) -> tuple[float, float, bool]:
     """The engine's ``(theta*, uncertainty, ok)`` in degrees at ``v0 = g = 1``, ``n = beta``."""
     from arcmax.api import optimum

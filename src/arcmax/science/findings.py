@@ -147,7 +147,7 @@ def weak_drag_markdown(rows: list[dict] | None = None, roots: list[float] | None
     """The weak-drag table and p_c as Markdown (the README's block is this text)."""
     from arcmax.science import weak_drag as wd
 
-    rows = rows if rows is not None else [wd.weak_drag(p, second_order=True) for p in WEAK_DRAG_P]
+    rows = rows if rows is not None else wd.weak_drag_many(WEAK_DRAG_P, second_order=True)
     roots = roots if roots is not None else wd.critical_exponents()
     pcs = ", ".join(f"{r:.7f}" for r in roots) or "none"
     return (
@@ -160,7 +160,7 @@ def weak_drag_section(out: Path, plt) -> tuple[str, list[dict]]:
     """The weak-drag table, ``p_c`` and the c1(p) figure."""
     from arcmax.science import weak_drag as wd
 
-    rows = [wd.weak_drag(p, second_order=True) for p in WEAK_DRAG_P]
+    rows = wd.weak_drag_many(WEAK_DRAG_P, second_order=True)
     roots = wd.critical_exponents()
     _write_csv(rows, out / "weak_drag.csv")
     _write_csv(
@@ -210,11 +210,12 @@ def asymptotics_section(out: Path, plt) -> str:
     """The strong-drag laws per p, a table and a figure."""
     from arcmax.science import asymptotics as asy
 
-    laws, data = [], {}
+    laws = []
+    data = asy.law_data_many(
+        {p: _BETAS_FAST if p < 1 else (_BETAS_MID if p < 2 else _BETAS_SLOW) for p in ASYMPTOTIC_P}
+    )
     for p in ASYMPTOTIC_P:
-        betas = _BETAS_FAST if p < 1 else (_BETAS_MID if p < 2 else _BETAS_SLOW)
-        d = asy.law_data(p, betas)
-        data[p] = d
+        d = data[p]
         if p < 2:
             sel = np.isfinite(d["E"]) & (d["E"] < math.log(asy.NEAR_VERTICAL_MAX_RAD))
             if sel.sum() < 4:

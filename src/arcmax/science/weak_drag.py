@@ -45,6 +45,7 @@ error.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from scipy.optimize import brentq
@@ -138,20 +139,11 @@ def critical_exponents(
     return sorted(roots)
 
 
-def _model_args(p: float) -> dict:
-    if p == 1.0:
-        return {"model": "linear"}
-    if p == 2.0:
-        return {"model": "quadratic"}
-    return {"model": "power", "p": p}
-
-
 def engine_theta_max_deg(p: float, betas: np.ndarray) -> np.ndarray:
     """The engine's ``theta*`` (degrees) at drag numbers ``betas`` (``v0 = g = 1``, n = beta)."""
-    from arcmax.api import optimum
+    from arcmax.science.engine_map import optima_pairs
 
-    args = _model_args(p)
-    return np.array([optimum(n=float(b), **args)["theta_max_deg"] for b in betas])
+    return optima_pairs(_check_p(p), betas)["theta_max_deg"]
 
 
 def _richardson(values: np.ndarray) -> np.ndarray:
@@ -172,6 +164,13 @@ def _richardson(values: np.ndarray) -> np.ndarray:
 def engine_coefficients(
     p: float, beta_start: float = BETA_START, levels: int = RICHARDSON_LEVELS
 ) -> dict[str, float]:
+    """``c1`` and ``c2`` of one exponent from the engine: :func:`engine_coefficients_many`."""
+    return engine_coefficients_many([p], beta_start, levels)[0]
+
+
+def engine_coefficients_many(
+    ps: Sequence[float], beta_start: float = BETA_START, levels: int = RICHARDSON_LEVELS
+) -> list[dict[str, float]]:
     """``c1`` and ``c2`` from the engine's ``theta*`` alone, by Richardson extrapolation.
 
     ``D(beta) = (theta*(beta) - theta0) / beta = c1 + c2 beta + ...`` and
@@ -181,29 +180,34 @@ def engine_coefficients(
     extrapolation step plus the engine's own uncertainty of each ``theta*``
     (``theta_max_uncertainty_deg``) carried through the extrapolation (the sum of its weights'
     magnitudes times each value's bound): dividing by ``beta^2`` amplifies that noise, and it
-    dominates the error of ``c2``.  Degrees; costs ``levels`` engine optima.
+    dominates the error of ``c2``.  Degrees; one entry per exponent of ``ps``, all from one
+    batched set of ``levels x len(ps)`` engine optima
+    (:func:`arcmax.science.engine_map.optima_pairs`).
     """
-    from arcmax.api import optimum
+    from arcmax.science.engine_map import optima_pairs
 
-    p = _check_p(p)
+    ps = [_check_p(p) for p in ps]
     betas = beta_start / 2.0 ** np.arange(levels)
-    args = _model_args(p)
-    best = [optimum(n=float(b), **args) for b in betas]
-    theta = np.array([r["theta_max_deg"] for r in best])
-    bound = np.array([r["theta_max_uncertainty_deg"] for r in best])
+    best = optima_pairs(np.repeat(ps, levels), np.tile(betas, len(ps)))
+    thetas = best["theta_max_deg"].reshape(len(ps), levels)
+    bounds = best["theta_max_uncertainty_deg"].reshape(len(ps), levels)
     # weights[i, j]: weight of the i-th value in the j-th Richardson estimate (it is linear).
     weights = np.array([_richardson(row) for row in np.eye(levels)])
-    d = _richardson((theta - THETA0_DEG) / betas)
-    d_noise = np.abs(weights).T @ (bound / betas)
-    first = c1(p)
-    e = _richardson((theta - THETA0_DEG - first * betas) / betas**2)
-    e_noise = np.abs(weights).T @ (bound / betas**2)
-    return {
-        "c1_fd_deg": float(d[-1]),
-        "c1_fd_error_deg": float(abs(d[-1] - d[-2]) + d_noise[-1]),
-        "c2_deg": float(e[-2]),
-        "c2_error_deg": float(abs(e[-2] - e[-3]) + e_noise[-2]),
-    }
+    out = []
+    for p, theta, bound in zip(ps, thetas, bounds, strict=True):
+        d = _richardson((theta - THETA0_DEG) / betas)
+        d_noise = np.abs(weights).T @ (bound / betas)
+        e = _richardson((theta - THETA0_DEG - c1(p) * betas) / betas**2)
+        e_noise = np.abs(weights).T @ (bound / betas**2)
+        out.append(
+            {
+                "c1_fd_deg": float(d[-1]),
+                "c1_fd_error_deg": float(abs(d[-1] - d[-2]) + d_noise[-1]),
+                "c2_deg": float(e[-2]),
+                "c2_error_deg": float(abs(e[-2] - e[-3]) + e_noise[-2]),
+            }
+        )
+    return out
 
 
 def weak_drag(p: float, *, second_order: bool = False) -> dict[str, float]:
@@ -230,8 +234,14 @@ def weak_drag(p: float, *, second_order: bool = False) -> dict[str, float]:
     ValueError
         If ``p`` is not a number in [0.25, 4].
     """
-    p = _check_p(p)
-    out = {"p": p, "theta0_deg": THETA0_DEG, "c1_deg": c1(p)}
+    return weak_drag_many([p], second_order=second_order)[0]
+
+
+def weak_drag_many(ps: Sequence[float], *, second_order: bool = False) -> list[dict[str, float]]:
+    """:func:`weak_drag` for each exponent of ``ps``, the engine's optima of all in one batch."""
+    ps = [_check_p(p) for p in ps]
+    rows = [{"p": p, "theta0_deg": THETA0_DEG, "c1_deg": c1(p)} for p in ps]
     if second_order:
-        out.update(engine_coefficients(p))
-    return out
+        for row, extra in zip(rows, engine_coefficients_many(ps), strict=True):
+            row.update(extra)
+    return rows

@@ -134,35 +134,43 @@ def _angles(
 
 
 def _points(
-    model: str, n: ArrayLike, v0: ArrayLike, g: ArrayLike, p: float | None
+    model: str, n: ArrayLike, v0: ArrayLike, g: ArrayLike, p: ArrayLike | None
 ) -> list[Medium]:
-    """One validated :class:`Medium` per point of the broadcast ``n``, ``v0``, ``g``."""
+    """One validated :class:`Medium` per point of the broadcast ``n``, ``v0``, ``g`` (and ``p``).
+
+    A scalar (or omitted) ``p`` is checked once, with the model, before the points; an array
+    ``p`` is broadcast with the others and checked per point.
+    """
+    per_point = p is not None and np.ndim(p) > 0
     arrays = []
-    for name, value in (("n", n), ("v0", v0), ("g", g)):
+    names = ("n", "v0", "g", "p") if per_point else ("n", "v0", "g")
+    listed = f"{', '.join(names[:-1])} and {names[-1]}"
+    for name, value in zip(names, (n, v0, g, p), strict=False):
         if isinstance(value, str | bytes):
             raise ValueError(
                 f"{name} must be a finite real number or an array of them, got {value!r}"
             )
         arrays.append(np.asarray(value, dtype=object))
     try:
-        n_, v0_, g_ = np.broadcast_arrays(*arrays)
+        columns = np.broadcast_arrays(*arrays)
     except ValueError:
-        shapes = ", ".join(
-            f"{k}: {np.shape(a)}" for k, a in zip(("n", "v0", "g"), arrays, strict=True)
-        )
-        raise ValueError(f"n, v0 and g must broadcast to one shape; got {shapes}") from None
-    if n_.ndim > 1:
-        raise ValueError(f"n, v0 and g must be scalars or 1-D; got shape {n_.shape}")
-    n_, v0_, g_ = (np.atleast_1d(x) for x in (n_, v0_, g_))
-    if n_.size == 0:
-        raise ValueError("optima needs at least one point; n, v0 and g are empty")
-    make_medium(model, p=p)  # the model and p, once for all points
+        shapes = ", ".join(f"{k}: {np.shape(a)}" for k, a in zip(names, arrays, strict=True))
+        raise ValueError(f"{listed} must broadcast to one shape; got {shapes}") from None
+    if columns[0].ndim > 1:
+        raise ValueError(f"{listed} must be scalars or 1-D; got shape {columns[0].shape}")
+    columns = [np.atleast_1d(x).tolist() for x in columns]
+    if not columns[0]:
+        raise ValueError(f"optima needs at least one point; {listed} are empty")
+    if not per_point:
+        make_medium(model, p=p)  # the model and p, once for all points
+        columns.append([p] * len(columns[0]))
     media = []
-    for i, (ni, vi, gi) in enumerate(zip(n_.tolist(), v0_.tolist(), g_.tolist(), strict=True)):
+    for i, (ni, vi, gi, pi) in enumerate(zip(*columns, strict=True)):
         try:
-            media.append(make_medium(model, n=ni, v0=vi, g=gi, p=p))
+            media.append(make_medium(model, n=ni, v0=vi, g=gi, p=pi))
         except ValueError as err:
-            raise ValueError(f"point {i} (n={ni!r}, v0={vi!r}, g={gi!r}): {err}") from None
+            values = f"n={ni!r}, v0={vi!r}, g={gi!r}" + (f", p={pi!r}" if per_point else "")
+            raise ValueError(f"point {i} ({values}): {err}") from None
     return media
 
 
@@ -172,16 +180,17 @@ def optima(
     n: ArrayLike,
     v0: ArrayLike,
     g: ArrayLike = 1.0,
-    p: float | None = None,
+    p: ArrayLike | None = None,
     objective: str = "arc_length",
     theta_rad: ArrayLike | None = None,
     values: ArrayLike | None = None,
 ) -> dict[str, np.ndarray]:
     """The launch angle that maximises an objective for many points at once.
 
-    The batched form of :func:`optimum` for points ``(n[i], v0[i], g[i])`` of one drag law
-    ``(model, p)``: the bracketing, the root search and the near-vertical branch run on arrays
-    over all points (:mod:`arcmax.core.optimize`), with the same method and accuracy.
+    The batched form of :func:`optimum` for points ``(n[i], v0[i], g[i], p[i])`` of one drag
+    model: the bracketing, the root search and the near-vertical branch run on arrays over
+    all points (:mod:`arcmax.core.optimize`), with the same method and accuracy, and every
+    engine call carries the points' own drag numbers and exponents.
 
     Parameters
     ----------
@@ -190,8 +199,12 @@ def optima(
     n, v0, g : array_like
         Drag strength, launch speed (m/s) and gravity (m/s^2), broadcast to one 1-D shape of
         points; each point is checked as by :func:`sweep`.
-    p : float, optional
-        Drag exponent for ``model="power"``, one for all points.
+    p : float or array_like, optional
+        Drag exponent for ``model="power"``: one for all points, or one per point (broadcast
+        with ``n``, ``v0`` and ``g``; each checked with its point).  The results of a point do
+        not depend on the other points' exponents beyond the last bits of the engine's
+        values (which may move a root by ~1e-12 degrees; see
+        :func:`arcmax.engine.dimensionless_flights`).
     objective : {"arc_length", "range"}, default "arc_length"
         What to maximise: the arc length or the range (horizontal distance at landing).
     theta_rad : array_like, optional
@@ -233,16 +246,17 @@ def optima(
     size = len(media)
     first = media[0]
     beta = np.array([m.beta for m in media])
+    exponent = np.array([m.p for m in media])
     length = np.array([m.length_scale for m in media])
     sweep_theta, sweep_values = _sweep_bracket(theta_rad, values, size, length)
 
     def evaluate_objective(index: np.ndarray, theta: np.ndarray) -> np.ndarray:
-        return getattr(_flights(first.model, first.p, beta[index], theta), objective)
+        return getattr(_flights(first.model, exponent[index], beta[index], theta), objective)
 
     theta, uncertainty = maximise(
         evaluate_objective, size, objective, theta=sweep_theta, values=sweep_values
     )
-    at = _flights(first.model, first.p, beta, theta)
+    at = _flights(first.model, exponent, beta, theta)
     time = np.array([m.time_scale for m in media])
     speed = np.array([m.v0 for m in media])
     return {
@@ -251,7 +265,7 @@ def optima(
         "n": np.array([m.n for m in media]),
         "v0": speed,
         "g": np.array([m.g for m in media]),
-        "p": np.full(size, first.p),
+        "p": exponent,
         "beta": beta,
         "theta_max_deg": np.degrees(theta),
         "theta_max_rad": theta,
@@ -265,12 +279,15 @@ def optima(
     }
 
 
-def _flights(model: str, p: float, beta: np.ndarray, theta: np.ndarray) -> Flight:
-    """:func:`arcmax.engine.dimensionless_flights` in calls of at most ``_PAIRS_PER_CALL``."""
+def _flights(model: str, p: np.ndarray, beta: np.ndarray, theta: np.ndarray) -> Flight:
+    """:func:`arcmax.engine.dimensionless_flights` in calls of at most ``_PAIRS_PER_CALL``.
+
+    ``p`` and ``beta`` hold one value per pair.
+    """
     out = Flight.empty(theta.size)
     for start in range(0, theta.size, _PAIRS_PER_CALL):
         part = slice(start, start + _PAIRS_PER_CALL)
-        out.put(part, dimensionless_flights(model, p, beta[part], theta[part]))
+        out.put(part, dimensionless_flights(model, p[part], beta[part], theta[part]))
     return out
 
 

@@ -175,14 +175,15 @@ PAIRS_PER_CALL = 65_536
 
 
 def _flights(
-    model: str, p: float, points: Sequence[GridPoint], g: float, theta: np.ndarray
+    model: str, points: Sequence[GridPoint], g: float, theta: np.ndarray
 ) -> dict[str, np.ndarray]:
-    """The flight quantities of every (point, angle) pair of one (model, p), SI units.
+    """The flight quantities of every (point, angle) pair of one model, SI units.
 
     The one place that calls the engine for sweeps: all pairs go to
     :func:`arcmax.engine.dimensionless_flights` at once (in calls of at most
     :data:`PAIRS_PER_CALL`), in units ``v0 = g = 1``, then are scaled by ``v0^2/g`` (lengths),
-    ``v0/g`` (times) and ``v0`` (speeds).  Returns arrays of shape ``(points, angles)``.
+    ``v0/g`` (times) and ``v0`` (speeds).  Each pair carries its point's exponent ``p``.
+    Returns arrays of shape ``(points, angles)``.
     """
     import numpy as np
 
@@ -193,11 +194,12 @@ def _flights(
     media = [make_medium(**pt.engine_kwargs(g)) for pt in points]
     size, nang = len(media), theta.size
     beta = np.repeat(np.array([m.beta for m in media]), nang)
+    p = np.repeat(np.array([m.p for m in media]), nang)
     angles = np.tile(theta, size)
     flight = Flight.empty(beta.size)
     for start in range(0, beta.size, PAIRS_PER_CALL):
         part = slice(start, start + PAIRS_PER_CALL)
-        flight.put(part, dimensionless_flights(model, p, beta[part], angles[part]))
+        flight.put(part, dimensionless_flights(model, p[part], beta[part], angles[part]))
     length = np.array([m.length_scale for m in media])[:, None]
     time = np.array([m.time_scale for m in media])[:, None]
     speed = np.array([m.v0 for m in media])[:, None]
@@ -217,13 +219,12 @@ def _flights(
 
 def _optima(
     model: str,
-    p: float,
     points: Sequence[GridPoint],
     g: float,
     theta: np.ndarray,
     sweep: Mapping[str, np.ndarray],
 ) -> dict[str, np.ndarray]:
-    """The refined optima of points of one (model, p): the one place that calls the optimiser.
+    """The refined optima of points of one model: the one place that calls the optimiser.
 
     :func:`arcmax.api.optima` for each objective of :data:`OPTIMUM_OBJECTIVES`, bracketed on
     the shard's own sweep (``theta`` in radians; ``sweep`` as :func:`_flights` returns it).
@@ -237,7 +238,7 @@ def _optima(
         "n": np.array([pt.n for pt in points]),
         "v0": np.array([pt.v0 for pt in points]),
         "g": g,
-        "p": points[0].p if model == "power" else None,
+        "p": np.array([pt.p for pt in points]) if model == "power" else None,
         "theta_rad": theta,
     }
     best = optima(model, objective="arc_length", values=sweep["arc_length"], **kwargs)
@@ -280,10 +281,10 @@ def compute_shard(
 ) -> tuple[pa.Table, pa.Table]:
     """Sweep and optimise a shard's points; return the sweep and optima tables.
 
-    The points are grouped by ``p`` (one model per shard); each group's (point, angle) pairs
-    go to the engine in one call (:func:`_flights`) and its optima to :func:`_optima`.  Rows
-    are in the order of ``points`` (sorted by n, v0, p), then angle.  ``progress(done,
-    total)`` is called after each group and every few hundred points.
+    The points (one model per shard, any mix of ``p``) go in blocks of bounded memory to the
+    engine (:func:`_flights`, one call per block) and to :func:`_optima`.  Rows are in the
+    order of ``points`` (sorted by n, v0, p), then angle.  ``progress(done, total)`` is called
+    after each block (every few hundred points).
     """
     import numpy as np
 
@@ -308,20 +309,18 @@ def compute_shard(
     sweep["theta_deg"] = np.tile(degrees, count)  # exactly the configured angles
     done = 0
     chunk = max(1, PAIRS_PER_CALL // max(1, nang))  # points per block: bounded memory
-    for exponent in sorted(set(p.tolist())):
-        group = np.flatnonzero(p == exponent)
-        for start in range(0, group.size, chunk):
-            idx = group[start : start + chunk]
-            block = [points[i] for i in idx]
-            flights = _flights(model, exponent, block, g, radians)
-            rows = (idx[:, None] * nang + np.arange(nang)).reshape(-1)
-            for name, values in flights.items():
-                sweep[name][rows] = values.reshape(-1)
-            for name, values in _optima(model, exponent, block, g, radians, flights).items():
-                best[name][idx] = values
-            done += idx.size
-            if progress is not None:
-                progress(done, count)
+    for start in range(0, count, chunk):
+        idx = np.arange(start, min(start + chunk, count))
+        block = [points[i] for i in idx]
+        flights = _flights(model, block, g, radians)
+        rows = (idx[:, None] * nang + np.arange(nang)).reshape(-1)
+        for name, values in flights.items():
+            sweep[name][rows] = values.reshape(-1)
+        for name, values in _optima(model, block, g, radians, flights).items():
+            best[name][idx] = values
+        done += idx.size
+        if progress is not None:
+            progress(done, count)
     sweep_meta = shard_metadata("sweeps", model, shard, points, g, angles_deg)
     optima_meta = shard_metadata("optima", model, shard, points, g, angles_deg)
     return _arrow_table(sweep, sweep_meta), _arrow_table(best, optima_meta)

@@ -18,7 +18,7 @@ power      hodograph quadrature, nested quadrature for the speed
 
 The vertical throw ``theta = pi/2`` of a drag model uses :mod:`arcmax.core.vertical`.
 :func:`dimensionless_flights` evaluates elementwise ``(beta, theta)`` pairs of one model in one
-vectorised pass, for studies of many points.
+vectorised pass, for studies of many points; for ``power`` the exponent may differ per pair too.
 """
 
 from __future__ import annotations
@@ -52,15 +52,19 @@ METHODS: dict[str, tuple[str, float]] = {
 }
 
 
-def dimensionless_flights(model: str, p: float, beta: np.ndarray, theta: np.ndarray) -> Flight:
+def dimensionless_flights(
+    model: str, p: float | np.ndarray, beta: np.ndarray, theta: np.ndarray
+) -> Flight:
     """Flight quantities in units ``v0 = g = 1`` for elementwise pairs ``(beta[i], theta[i])``.
 
     Parameters
     ----------
     model : str
         A drag model of :data:`arcmax.params.MODELS` (``"vacuum"`` ignores ``beta``).
-    p : float
-        The model's velocity exponent (``Medium.p``; unused for vacuum).
+    p : float or numpy.ndarray
+        The model's velocity exponent (``Medium.p``; unused for vacuum): one for all pairs,
+        or, for ``model="power"``, one per pair (an array of the shape of ``beta``, each
+        already checked, 0.25 to 4), so that points with different exponents share a call.
     beta : numpy.ndarray
         Drag numbers ``n v0^p / g``, 1-D float, already checked (``0 <= beta <= BETA_MAX``);
         ``beta[i] == 0`` is the vacuum for that pair (as is any ``beta[i] <``
@@ -74,14 +78,16 @@ def dimensionless_flights(model: str, p: float, beta: np.ndarray, theta: np.ndar
     Flight
         One entry per pair, relative error <= :data:`ACCURACY` in arc length, flight time and
         range.  All pairs of one method are evaluated together: the hodograph march carries a
-        per-element ``beta`` (panel widths, terminal speed and tail), the linear closed forms
-        take ``beta`` as an array; only the vertical throw's quadratures (``p != 2``) run once
-        per distinct ``beta``.  Memory is O(pairs x panel order).  The same arrays give
-        bit-identical results; a pair evaluated in another batch may differ in the last bit
-        (the panel rules' matrix products round by blocks of the batch).
+        per-element ``beta`` and ``p`` (panel widths, exponents, terminal speed and tail; the
+        pairs with ``p`` exactly 1 or 2 in a group each, with the closed-form ``q``), the
+        vertical throw and the linear closed forms take ``beta`` (and ``p``) as arrays.
+        Memory is O(pairs x panel order).  The same arrays give bit-identical results; a
+        pair evaluated in another batch (or with other exponents beside it) may differ in
+        the last bits (the panel rules' matrix products round by blocks of the batch).
     """
     theta = np.asarray(theta, dtype=float)
     beta = np.asarray(beta, dtype=float)
+    p = np.broadcast_to(np.asarray(p, dtype=float), theta.shape)
     out = Flight.empty(len(theta))
     vac = np.ones(len(theta), dtype=bool) if model == "vacuum" else beta < BETA_NEGLIGIBLE
     if vac.any():
@@ -94,10 +100,10 @@ def dimensionless_flights(model: str, p: float, beta: np.ndarray, theta: np.ndar
         rest = ~closed & ~vac
     else:
         if vertical.any():
-            out.put(vertical, vertical_flights(beta[vertical], p))
+            out.put(vertical, vertical_flights(beta[vertical], p[vertical]))
         rest = ~vertical & ~vac
     if rest.any():
-        out.put(rest, hodograph_flight(theta[rest], beta[rest], p))
+        out.put(rest, hodograph_flight(theta[rest], beta[rest], p[rest]))
     return out
 
 

@@ -22,8 +22,10 @@ otherwise.  Every flight quantity is then a one-dimensional quadrature in ``z``:
 and the landing ``z_f < 0`` is the root of ``H = \\int_{z_f}^0 v^2 |\\tanh z|\\,dz`` where
 ``H`` is the apex height.
 
-Numerics.  Composite Gauss–Legendre panels, marched panel by panel with every angle in one
-array (no loop over angles): the ascent from ``z0`` down to 0 on panels that grow
+Numerics.  Composite Gauss–Legendre panels, marched panel by panel with every element (angle,
+drag number and exponent) in one array, no loop over angles or points: the elements with
+``p`` exactly 1 or 2 in a group each (closed-form ``q``), all others in one march with ``p``
+per element.  The ascent from ``z0`` down to 0 on panels that grow
 geometrically from width ``1/(p beta)`` (the relaxation scale: ``q`` has a branch point
 ``1/(p beta)`` beyond ``z0``) up to :data:`MAX_WIDTH`; the descent from 0 until the drop in
 height exceeds ``H``.  In the landing panel the root is found by safeguarded Newton steps,
@@ -70,27 +72,28 @@ MAX_PANELS = 20000
 
 
 class _Panels:
-    """The exponent ``p`` and how to integrate ``(c cosh z)^p`` over panels, per element.
+    """How to integrate ``(c cosh z)^p`` over panels, for elements (rows) marched together.
 
-    The drag number enters only through ``pb = p beta``, one value per element (row), so
-    that elements with different ``beta`` share every array operation.
+    ``closed`` is 1.0 or 2.0 for the closed-form integrals of a group of elements all with
+    that exponent, or ``None`` for the Gauss rule, where every element carries its own ``p``.
+    The drag number and the exponent enter through per-element arrays (``pb = p beta`` and
+    ``p``, passed with each panel), so that elements with different ``beta`` and ``p`` share
+    every array operation.
     """
 
-    def __init__(self, p: float) -> None:
-        self.p = p
-        self.closed = p in (1.0, 2.0)
-        self.order = 12 if self.closed else 20
+    def __init__(self, closed: float | None) -> None:
+        self.closed = closed
+        self.order = 12 if closed is not None else 20
         self.x, self.w = gauss_legendre(self.order)
-        if not self.closed:
-            self.cum = cumulative_matrix(self.order)
+        self.cum = cumulative_matrix(self.order)
 
-    def inverse_root(self, q: np.ndarray) -> np.ndarray:
-        """``q^(-1/p)``, with the cheaper forms for p = 1 and 2."""
-        if self.p == 1.0:
+    def inverse_root(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """``q^(-1/p)``, with ``p`` per row of ``q``; the cheaper forms for p = 1 and 2."""
+        if self.closed == 1.0:
             return 1.0 / q
-        if self.p == 2.0:
+        if self.closed == 2.0:
             return 1.0 / np.sqrt(q)
-        return q ** (-1.0 / self.p)
+        return q ** (-1.0 / p if q.ndim == 1 else -1.0 / p[:, None])
 
     def power_integral(self, c: np.ndarray, d: np.ndarray, m: np.ndarray) -> np.ndarray:
         """``int_lo^hi (c cosh z)^p dz`` in closed form (p = 1, 2), elementwise.
@@ -99,13 +102,14 @@ class _Panels:
         panel's own offsets, since ``hi - lo`` of two node coordinates loses
         ``log10(|z|/d)`` digits where panels are narrow (strong drag near the launch).
         """
-        if self.p == 1.0:
+        if self.closed == 1.0:
             return 2.0 * c * np.cosh(0.5 * m) * np.sinh(0.5 * d)
         return c * c * 0.5 * (d + np.cosh(m) * np.sinh(d))
 
     def panel(
         self,
         c: np.ndarray,
+        p: np.ndarray,
         pb: np.ndarray,
         a: np.ndarray,
         b: np.ndarray,
@@ -113,7 +117,7 @@ class _Panels:
         from_top: bool,
         cumulative: bool = False,
     ) -> tuple[np.ndarray, ...]:
-        """Integrate one panel ``[a, b]`` per element (``pb = p beta`` per element).
+        """Integrate one panel ``[a, b]`` per element (``p`` and ``pb = p beta`` per element).
 
         ``q`` at a node ``z`` is ``q_ref + p beta I(z, b)`` when ``from_top`` (the ascent,
         ``q_ref = q(b)``) and ``q_ref + p beta I(a, z)`` otherwise (the descent, ``q_ref =
@@ -126,7 +130,7 @@ class _Panels:
         half = 0.5 * (b - a)
         z = (0.5 * (a + b))[:, None] + half[:, None] * self.x[None, :]
         cz = np.cosh(z)
-        if self.closed:
+        if self.closed is not None:
             cc = c[:, None]
             if from_top:  # [z, b]
                 d = half[:, None] * (1.0 - self.x)[None, :]
@@ -136,12 +140,12 @@ class _Panels:
                 partial = self.power_integral(cc, d, 2.0 * a[:, None] + d)
             total = self.power_integral(c, 2.0 * half, a + b)
         else:
-            f = (c[:, None] * cz) ** self.p
+            f = (c[:, None] * cz) ** p[:, None]
             left = (f @ self.cum.T) * half[:, None]  # int_a^z
             total = (f @ self.w) * half
             partial = total[:, None] - left if from_top else left
         q = q_ref[:, None] + pb[:, None] * partial
-        v = c[:, None] * cz * self.inverse_root(q)
+        v = c[:, None] * cz * self.inverse_root(q, p)
         v2 = v * v
         wh = self.w[None, :] * half[:, None]
         sums = np.empty((5, len(a)))
@@ -152,16 +156,15 @@ class _Panels:
         sums[3] = (dy * wh).sum(axis=1)
         sums[4] = q_ref + pb * total
         far = a if from_top else b
-        v_far = c * np.cosh(far) * self.inverse_root(sums[4])
+        v_far = c * np.cosh(far) * self.inverse_root(sums[4], p)
         if not cumulative:
             return sums, v_far
-        cum = self.cum if not self.closed else cumulative_matrix(self.order)
-        drop_nodes = np.concatenate([(dy @ cum.T) * half[:, None], sums[3][:, None]], axis=1)
+        drop_nodes = np.concatenate([(dy @ self.cum.T) * half[:, None], sums[3][:, None]], axis=1)
         return sums, v_far, drop_nodes
 
 
 def _ascent(
-    med: _Panels, c: np.ndarray, pb: np.ndarray, z0: np.ndarray
+    med: _Panels, c: np.ndarray, p: np.ndarray, pb: np.ndarray, z0: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """March from ``z0`` down to 0; returns the four integrals ``(4, k)`` and ``q(0)``."""
     k = len(z0)
@@ -175,7 +178,7 @@ def _ascent(
             return acc, q
         b = top[active]
         a = np.maximum(b - width[active], 0.0)
-        sums, _ = med.panel(c[active], pb[active], a, b, q[active], from_top=True)
+        sums, _ = med.panel(c[active], p[active], pb[active], a, b, q[active], from_top=True)
         acc[:, active] += sums[:4]
         q[active] = sums[4]
         top[active] = a
@@ -187,6 +190,7 @@ def _ascent(
 def _land(
     med: _Panels,
     c: np.ndarray,
+    p: np.ndarray,
     pb: np.ndarray,
     a: np.ndarray,
     b: np.ndarray,
@@ -223,7 +227,7 @@ def _land(
     todo = np.arange(len(a))
     for _ in range(NEWTON_STEPS):
         zt = z[todo]
-        sums, v_z = med.panel(c[todo], pb[todo], a[todo], zt, q_a[todo], from_top=False)
+        sums, v_z = med.panel(c[todo], p[todo], pb[todo], a[todo], zt, q_a[todo], from_top=False)
         resid = sums[3] - remaining[todo]
         slope = v_z * v_z * np.tanh(zt)
         lo[todo] = np.where(resid < 0, zt, lo[todo])
@@ -249,7 +253,7 @@ def _land(
     raise RuntimeError("landing root did not converge")  # pragma: no cover
 
 
-def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float) -> Flight:
+def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float | np.ndarray) -> Flight:
     """Flight quantities for drag ``beta |v|^(p-1) v`` (``beta > 0``, ``0 < theta < pi/2``).
 
     Parameters
@@ -258,25 +262,48 @@ def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float) -> F
         Launch angles, radians, strictly between 0 and ``pi/2``.
     beta : float or numpy.ndarray
         Drag number ``n v0^p / g > 0``: one for all angles, or one per angle (same shape as
-        ``theta``); elements with different ``beta`` are marched together.
-    p : float
-        Velocity exponent ``> 0``.
+        ``theta``).
+    p : float or numpy.ndarray
+        Velocity exponent ``> 0`` (the promise covers 0.25 to 4): one for all angles, or one
+        per angle.
 
     Returns
     -------
     Flight
         Dimensionless quantities (``v0 = g = 1``); see the module docstring for the method
         and its accuracy.
+
+    Notes
+    -----
+    Elements with ``p`` exactly 1 or 2 are marched in a group per exponent with the closed
+    form of ``q``; all other elements, whatever their ``beta`` and ``p``, in one march with
+    the Gauss rule for ``q``.  Each element's arithmetic is the same as in a call of its own,
+    except that the panel rules' matrix products may round by blocks of the batch (a few
+    ulps); the same arrays give bit-identical results.
     """
-    med = _Panels(float(p))
     theta = np.asarray(theta, dtype=float)
     beta = np.broadcast_to(np.asarray(beta, dtype=float), theta.shape)
-    pb = med.p * beta
+    p = np.broadcast_to(np.asarray(p, dtype=float), theta.shape)
+    out = Flight.empty(len(theta))
+    general = np.ones(len(theta), dtype=bool)
+    for closed in (1.0, 2.0):
+        group = p == closed
+        general &= ~group
+        if group.any():
+            out.put(group, _march(_Panels(closed), theta[group], beta[group], p[group]))
+    if general.any():
+        out.put(general, _march(_Panels(None), theta[general], beta[general], p[general]))
+    return out
+
+
+def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> Flight:
+    """The ascent, descent and landing of every element at once (``p`` per element)."""
+    pb = p * beta
     c = np.cos(theta)
     z0 = np.arcsinh(np.tan(theta))
     k = len(theta)
 
-    up, q_apex = _ascent(med, c, pb, z0)
+    up, q_apex = _ascent(med, c, p, pb, z0)
     height = up[3]
     out = Flight.empty(k)
     total = up[:3].copy()  # arc length, time, range so far
@@ -285,21 +312,22 @@ def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float) -> F
     start = np.zeros(k)
     # First descent panel mirrors the scale of the ascent near the apex.
     width = np.minimum(MAX_WIDTH, np.maximum(z0, 1e-300))
-    v_terminal = beta ** (-1.0 / med.p)
-    tail_width = MAX_WIDTH * max(1.0, 1.0 / med.p)
+    v_terminal = beta ** (-1.0 / p)
+    tail_width = MAX_WIDTH * np.maximum(1.0, 1.0 / p)
     active = np.arange(k)
     for _ in range(MAX_PANELS):
         if active.size == 0:
             break
-        ca, pa, a, qa = c[active], pb[active], start[active], q[active]
+        ca, pe, pa, a, qa = c[active], p[active], pb[active], start[active], q[active]
         b = a + width[active]
-        sums, v_b, drop_nodes = med.panel(ca, pa, a, b, qa, from_top=False, cumulative=True)
+        sums, v_b, drop_nodes = med.panel(ca, pe, pa, a, b, qa, from_top=False, cumulative=True)
         lands = drop[active] + sums[3] >= height[active]
         if lands.any():
             idx = active[lands]
             z_f, part, v_f = _land(
                 med,
                 ca[lands],
+                pe[lands],
                 pa[lands],
                 a[lands],
                 b[lands],
@@ -316,15 +344,18 @@ def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float) -> F
         q[idx] = sums[4, go]
         start[idx] = b[go]
         v_t = v_terminal[idx]
-        kappa = (v_t / v_b[go]) ** med.p - 1.0
+        p_go = pe[go]
+        kappa = (v_t / v_b[go]) ** p_go - 1.0
         terminal = (b[go] >= TAIL_Z) & (np.abs(kappa) <= KAPPA_TAIL)
         if terminal.any():
             tdx = idx[terminal]
             rest = height[tdx] - drop[tdx]
-            part, v_f, z_f = _tail(rest, start[tdx], v_t[terminal], kappa[terminal], med.p)
+            part, v_f, z_f = _tail(
+                rest, start[tdx], v_t[terminal], kappa[terminal], p_go[terminal]
+            )
             _finish(out, tdx, total[:, tdx] + part, v_f, z_f)
             idx = idx[~terminal]
-        grow = np.where(start[idx] >= TAIL_Z, tail_width, MAX_WIDTH)
+        grow = np.where(start[idx] >= TAIL_Z, tail_width[idx], MAX_WIDTH)
         width[idx] = np.minimum(2.0 * width[idx], grow)
         active = idx
     else:
@@ -348,9 +379,9 @@ def _finish(out: Flight, idx: np.ndarray, totals: np.ndarray, v_f, z_f) -> None:
 
 
 def _tail(
-    rest: np.ndarray, z_c: np.ndarray, v_t: np.ndarray, kappa: np.ndarray, p: float
+    rest: np.ndarray, z_c: np.ndarray, v_t: np.ndarray, kappa: np.ndarray, p: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r"""The rest of the fall beyond ``z_c >= TAIL_Z``, in closed form.
+    r"""The rest of the fall beyond ``z_c >= TAIL_Z``, in closed form (``p`` per element).
 
     There ``tanh z = 1`` and ``cosh z = e^z/2`` to rounding, so ``int (c cosh)^p`` is
     elementary and the speed is exactly
@@ -378,27 +409,28 @@ def _tail(
     ``z_f``.
     """
     n = np.arange(1, TAIL_TERMS + 1)
+    pc = p[:, None]
 
-    def coefficients(a: float) -> np.ndarray:  # (a)_n (-kappa)^n / n!, n = 0..TAIL_TERMS
-        ratios = (a + n - 1.0) / n
+    def coefficients(a: np.ndarray) -> np.ndarray:  # (a)_n (-kappa)^n / n!, n = 0..TAIL_TERMS
+        ratios = (a[:, None] + n - 1.0) / n
         return np.cumprod(
-            np.concatenate([np.ones((len(kappa), 1)), -kappa[:, None] * ratios[None, :]], axis=1),
+            np.concatenate([np.ones((len(kappa), 1)), -kappa[:, None] * ratios], axis=1),
             axis=1,
         )
 
     drop_c, time_c = coefficients(2.0 / p), coefficients(1.0 / p)
 
-    def integral(coeffs: np.ndarray, delta: np.ndarray) -> np.ndarray:
-        decay = -np.expm1(-p * n[None, :] * delta[:, None])
-        return (coeffs[:, 1:] / n[None, :] * decay).sum(axis=1) / p
+    def integral(coeffs: np.ndarray, delta: np.ndarray, pk: np.ndarray) -> np.ndarray:
+        decay = -np.expm1(-pk[:, None] * n[None, :] * delta[:, None])
+        return (coeffs[:, 1:] / n[None, :] * decay).sum(axis=1) / pk
 
     target = rest / (v_t * v_t)
     delta = target * (1.0 + kappa) ** (2.0 / p)
     todo = np.arange(len(rest))
     for _ in range(TAIL_NEWTON):
-        d = delta[todo]
-        resid = d + integral(drop_c[todo], d) - target[todo]
-        slope = (1.0 + kappa[todo] * np.exp(-p * d)) ** (-2.0 / p)
+        d, pt = delta[todo], p[todo]
+        resid = d + integral(drop_c[todo], d, pt) - target[todo]
+        slope = (1.0 + kappa[todo] * np.exp(-pt * d)) ** (-2.0 / pt)
         new = d - resid / slope
         delta[todo] = new
         todo = todo[np.abs(new - d) > 4 * np.finfo(float).eps * np.abs(new)]
@@ -406,9 +438,9 @@ def _tail(
             break
     else:  # pragma: no cover - monotone quadratic convergence
         raise RuntimeError("terminal tail: landing did not converge")
-    time = v_t * (delta + integral(time_c, delta))
-    m = 1.0 + p * np.concatenate([[0.0], n])
-    decay = -np.expm1(-m[None, :] * delta[:, None])
-    x_range = 2.0 * v_t * v_t * np.exp(-z_c) * (drop_c / m[None, :] * decay).sum(axis=1)
+    time = v_t * (delta + integral(time_c, delta, p))
+    m = 1.0 + pc * np.concatenate([[0.0], n])[None, :]
+    decay = -np.expm1(-m * delta[:, None])
+    x_range = 2.0 * v_t * v_t * np.exp(-z_c) * (drop_c / m * decay).sum(axis=1)
     v_f = v_t * (1.0 + kappa * np.exp(-p * delta)) ** (-1.0 / p)
     return np.stack([rest, time, x_range]), v_f, z_c + delta

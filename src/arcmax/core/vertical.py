@@ -120,8 +120,10 @@ _Y_SPLIT, _S_TERMS, _R_TERMS = 2.0, 300, 30
 _ROOT_STEPS = 80
 
 
-def _j_plus(a: float, beta: np.ndarray) -> np.ndarray:
+def _j_plus(a: np.ndarray, beta: np.ndarray) -> np.ndarray:
     """``beta^(-a) J_+(a, beta)``, ``J_+ = int_0^beta s^(a-1)/(1+s) ds``, for ``beta > 0``.
+
+    ``a`` and ``beta`` are arrays of one shape (one exponent per element).
 
     In ``s = e^sigma`` the integrand ``e^(a sigma)/(1 + e^sigma)`` is analytic in the strip
     ``|Im sigma| < pi``: composite Gauss-Legendre on ``[sigma_lo, log beta]`` and the series
@@ -135,19 +137,22 @@ def _j_plus(a: float, beta: np.ndarray) -> np.ndarray:
     top = np.log(beta)
     lo = np.minimum(top, 0.0) - _J_SIGMA_GAP
     k = np.arange(_J_TAIL_TERMS)
-    tail = np.exp(a * (lo - top)) * ((-1.0) ** k / (a + k) * np.exp(np.outer(lo, k))).sum(axis=1)
+    ak = a[:, None] + k
+    tail = np.exp(a * (lo - top)) * ((-1.0) ** k / ak * np.exp(np.outer(lo, k))).sum(axis=1)
     x, w = gauss_legendre(_J_NODES)
     half = 0.5 * (top - lo) / _J_PANELS
     # Offsets from the top, sigma - log beta, formed directly (no cancellation).
     back = (2.0 * np.arange(_J_PANELS) + 1.0)[None, :, None] - 2.0 * _J_PANELS + x[None, None, :]
     offset = half[:, None, None] * back
     sigma = top[:, None, None] + offset
-    f = np.exp(a * offset) / (1.0 + np.exp(sigma))
+    f = np.exp(a[:, None, None] * offset) / (1.0 + np.exp(sigma))
     return tail + half * (f * w).sum(axis=(1, 2))
 
 
-def _j_minus(a: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _j_minus(a: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``J_-(a, S) = int_0^S s^(a-1)/(1-s) ds`` at ``S = 1 - e^-y`` and its ``dJ/dy = S^(a-1)``.
+
+    ``a`` and ``y`` are arrays of one shape (one exponent per element).
 
     For ``y <= 2``: ``sum_k S^(a+k)/(a+k)``.  Beyond: ``y + C_a - R_a(y)`` with
     ``C_a = -(psi(a) + gamma)`` (``int_0^1 (s^(a-1) - 1)/(1-s) ds``) and
@@ -159,16 +164,16 @@ def _j_minus(a: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     near = y <= _Y_SPLIT
     out = np.empty_like(y)
     k = np.arange(_S_TERMS)
-    sn = big_s[near]  # S^a sum_k S^k/(a+k): S^a by one pow, the rest well conditioned
-    out[near] = sn**a * (np.exp(np.outer(np.log(sn), k)) / (a + k)).sum(axis=1)
+    sn, an = big_s[near], a[near]  # S^a sum_k S^k/(a+k): S^a by one pow, well conditioned
+    out[near] = sn**an * (np.exp(np.outer(np.log(sn), k)) / (an[:, None] + k)).sum(axis=1)
     j = np.arange(1, _R_TERMS + 1)
-    yf = y[~near]
-    rest = (binom(a - 1.0, j) * (-1.0) ** j / j * np.exp(-np.outer(yf, j))).sum(axis=1)
-    out[~near] = yf + (-(digamma(a) + np.euler_gamma)) - rest
+    yf, af = y[~near], a[~near]
+    terms = binom(af[:, None] - 1.0, j) * (-1.0) ** j / j * np.exp(-np.outer(yf, j))
+    out[~near] = yf + (-(digamma(af) + np.euler_gamma)) - terms.sum(axis=1)
     return out, big_s ** (a - 1.0)
 
 
-def _fall(a: float, target: np.ndarray) -> np.ndarray:
+def _fall(a: np.ndarray, target: np.ndarray) -> np.ndarray:
     """The ``y > 0`` with ``J_-(a, 1 - e^-y) = target``: safeguarded Newton, elementwise."""
     from scipy.special import digamma
 
@@ -176,11 +181,11 @@ def _fall(a: float, target: np.ndarray) -> np.ndarray:
     s0 = np.minimum(a * target, 0.25) ** (1.0 / a)
     y = np.where(a * target < 0.25, -np.log1p(-s0), np.maximum(target - c_a, 0.5))
     lo = np.zeros_like(target)
-    hi = np.abs(target) + abs(c_a) + 50.0
+    hi = np.abs(target) + np.abs(c_a) + 50.0
     todo = np.arange(target.size)
     for _ in range(_ROOT_STEPS):
         yt = y[todo]
-        value, slope = _j_minus(a, yt)
+        value, slope = _j_minus(a[todo], yt)
         resid = value - target[todo]
         lo[todo] = np.where(resid < 0, yt, lo[todo])
         hi[todo] = np.where(resid > 0, yt, hi[todo])
@@ -196,11 +201,12 @@ def _fall(a: float, target: np.ndarray) -> np.ndarray:
     raise RuntimeError("vertical throw: landing did not converge")  # pragma: no cover
 
 
-def vertical_flights(beta: np.ndarray, p: float) -> Flight:
+def vertical_flights(beta: np.ndarray, p: float | np.ndarray) -> Flight:
     """Flight of the vertical throw for each drag number in ``beta`` (a 1-D array, all > 0).
 
-    With ``s = beta v^p`` up and ``s = (v/v_t)^p`` down (``v_t = beta^(-1/p)``), and
-    ``a = 2/p`` (height) or ``1/p`` (time),
+    ``p`` is one exponent for all elements or one per element (an array of the shape of
+    ``beta``).  With ``s = beta v^p`` up and ``s = (v/v_t)^p`` down (``v_t = beta^(-1/p)``),
+    and ``a = 2/p`` (height) or ``1/p`` (time),
 
     .. math::
 
@@ -212,35 +218,38 @@ def vertical_flights(beta: np.ndarray, p: float) -> Flight:
     with ``J_+(a, X) = int_0^X s^(a-1)/(1+s) ds``, ``J_-(a, S) = int_0^S s^(a-1)/(1-s) ds``
     and ``v_f = v_t S_f^(1/p)``.  The landing is solved in ``y = -log(1 - S_f)``, in which
     ``dJ_-/dy = S^(a-1)`` is smooth and which resolves ``v_f = v_t`` to rounding.  All
-    elements at once; the closed forms for ``p = 2``.  Accuracy: a few 1e-15 relative
-    (tested against :func:`vertical_flight` and mpmath).
+    elements at once, whatever their ``p``; the closed forms for the elements with
+    ``p = 2``.  Accuracy: a few 1e-15 relative (tested against :func:`vertical_flight` and
+    mpmath).
     """
     beta = np.asarray(beta, dtype=float)
-    if p == 2.0:
-        r = np.sqrt(beta)
-        height = np.log1p(beta) / (2.0 * beta)
-        return Flight(
-            arc_length=2.0 * height,
-            flight_time=(np.arctan(r) + np.arcsinh(r)) / r,
-            range=0.0 * beta,
-            max_height=height,
-            impact_speed=1.0 / np.sqrt(1.0 + beta),
-            impact_angle=np.full(beta.shape, np.pi / 2),
-        )
-    v_t = beta ** (-1.0 / p)
-    j_height = _j_plus(2.0 / p, beta)  # scaled by beta^(-2/p) = v_t^2
-    height = j_height / p
-    t_up = _j_plus(1.0 / p, beta) / p
-    y = _fall(2.0 / p, beta ** (2.0 / p) * j_height)
-    t_dn = v_t * _j_minus(1.0 / p, y)[0] / p
-    return Flight(
-        arc_length=2.0 * height,
-        flight_time=t_up + t_dn,
-        range=0.0 * beta,
-        max_height=height,
-        impact_speed=v_t * (-np.expm1(-y)) ** (1.0 / p),
-        impact_angle=np.full(beta.shape, np.pi / 2),
-    )
+    p = np.broadcast_to(np.asarray(p, dtype=float), beta.shape)
+    out = Flight.empty(beta.size)
+    out.range[:] = 0.0
+    out.impact_angle[:] = np.pi / 2
+    closed = p == 2.0
+    if closed.any():
+        b = beta[closed]
+        r = np.sqrt(b)
+        height = np.log1p(b) / (2.0 * b)
+        out.arc_length[closed] = 2.0 * height
+        out.flight_time[closed] = (np.arctan(r) + np.arcsinh(r)) / r
+        out.max_height[closed] = height
+        out.impact_speed[closed] = 1.0 / np.sqrt(1.0 + b)
+    rest = ~closed
+    if rest.any():
+        b, q = beta[rest], p[rest]
+        v_t = b ** (-1.0 / q)
+        j_height = _j_plus(2.0 / q, b)  # scaled by beta^(-2/p) = v_t^2
+        height = j_height / q
+        t_up = _j_plus(1.0 / q, b) / q
+        y = _fall(2.0 / q, b ** (2.0 / q) * j_height)
+        t_dn = v_t * _j_minus(1.0 / q, y)[0] / q
+        out.arc_length[rest] = 2.0 * height
+        out.flight_time[rest] = t_up + t_dn
+        out.max_height[rest] = height
+        out.impact_speed[rest] = v_t * (-np.expm1(-y)) ** (1.0 / q)
+    return out
 
 
 def _vertical(height: float, time: float, v_f: float) -> Flight:

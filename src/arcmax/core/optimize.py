@@ -11,7 +11,8 @@ Method
 1. **Bracket.**  ``F`` is evaluated on a grid of angles shared by all points: the built-in
    grid of the objective (:data:`OBJECTIVES`), or the caller's own sweep angles and values,
    joined with the objective's *end* angles (the grid's extreme and near-vertical points,
-   evaluated here).  Its argmax ``k`` brackets the maximum between the neighbours
+   evaluated here, but only for the points whose sweep maximum is at the edge of the sweep's
+   angles: elsewhere unimodality puts every end below it).  Its argmax ``k`` brackets the maximum between the neighbours
    ``theta_(k-1), theta_(k+1)``: ``F`` is unimodal on ``(0, pi/2)``.
 2. **Root.**  ``theta*`` is the root of the slope, by the five-point central difference
 
@@ -50,7 +51,7 @@ flattens under very strong drag (the range tends to ``1/beta`` whatever the angl
 reported uncertainty grows with it: ~2e-9 degrees at ``beta = 1e3``, ~5e-7 at ``1e6``.
 
 Cost per point: with the caller's sweep for bracketing, the end angles (7 for the arc length,
-14 for the range), 8 values for the bracket's slopes, 4 per Brent step (about 8 steps) and 3
+14 for the range; none where the sweep's maximum is inside its angles), 8 values for the bracket's slopes, 4 per Brent step (about 8 steps) and 3
 for the curvature; without it, the built-in grid (185 or 192 angles) on top.  A point whose
 maximum is near the vertical costs instead 34 values for the vertical grid, about 40
 golden-section steps of one value and 2 to 68 values for the flat width.
@@ -224,7 +225,15 @@ def maximise(
         order = np.argsort(grid, kind="stable")
         grid = grid[order]
         given = np.asarray(values, dtype=float)[:, first[keep]]
-        table = np.concatenate([given, _table(objective, everyone, spec.ends)], axis=1)[:, order]
+        # The ends lie outside the window, so a maximum of the sweep strictly inside its kept
+        # angles has sweep angles on both sides and, F being unimodal, beats every end: the
+        # ends are evaluated only for the points whose sweep maximum is at an edge.
+        best = np.argmax(given, axis=1) if given.shape[1] else np.zeros(size, dtype=int)
+        edge = everyone[(best == 0) | (best >= given.shape[1] - 1)]
+        ends = np.full((size, spec.ends.size), -np.inf)
+        if edge.size:
+            ends[edge] = _table(objective, edge, spec.ends)
+        table = np.concatenate([given, ends], axis=1)[:, order]
     theta_star = np.empty(size)
     uncertainty = np.empty(size)
     k = np.argmax(table, axis=1)

@@ -12,8 +12,8 @@ Method
    grid of the objective (:data:`OBJECTIVES`), or the caller's own sweep angles and values,
    joined with the objective's *end* angles (the grid's extreme and near-vertical points,
    evaluated here, but only for the points whose sweep maximum is at the edge of the sweep's
-   angles: elsewhere unimodality puts every end below it).  Its argmax ``k`` brackets the maximum between the neighbours
-   ``theta_(k-1), theta_(k+1)``: ``F`` is unimodal on ``(0, pi/2)``.
+   angles: elsewhere unimodality puts every end below it).  Its argmax ``k`` brackets the
+   maximum between the neighbours ``theta_(k-1), theta_(k+1)``: ``F`` is unimodal on ``(0, pi/2)``.
 2. **Root.**  ``theta*`` is the root of the slope, by the five-point central difference
 
    .. math::
@@ -24,8 +24,12 @@ Method
 
    with ``f = 1/4`` for the arc length and ``1e-3`` for the range (:data:`OBJECTIVES`), whose
    truncation error ``O(h^4 F^{(5)})`` and rounding error ``O(\\epsilon F/h)`` are both ~1e-13
-   relative, so the root is found to ~1e-12 rad.  The slope at ``theta_k`` picks the
-   half of the bracket with the sign change, and :func:`arcmax.core.roots.brent_many` (Brent's
+   relative, so the root is found to ~1e-12 rad.  Where the five grid values around
+   ``theta_k`` are known, the stationary point of their quartic interpolant (off by ~1e-7
+   relative on a 0.5-degree grid) is bracketed first, within a margin of 8 times its
+   distance from the cubic's: if the slope changes sign there, that bracket is solved.
+   Otherwise the slope at ``theta_k`` picks the half of the grid bracket with the sign
+   change.  Either way :func:`arcmax.core.roots.brent_many` (Brent's
    method, every point advanced at once, ``xtol = rtol = 1e-14``) solves it.  Where the sign
    check of a caller-supplied bracket fails, that point is bracketed again on the built-in grid.
    Solving ``F' = 0`` rather than maximising ``F`` keeps the angle's full precision: the
@@ -51,10 +55,11 @@ flattens under very strong drag (the range tends to ``1/beta`` whatever the angl
 reported uncertainty grows with it: ~2e-9 degrees at ``beta = 1e3``, ~5e-7 at ``1e6``.
 
 Cost per point: with the caller's sweep for bracketing, the end angles (7 for the arc length,
-14 for the range; none where the sweep's maximum is inside its angles), 8 values for the bracket's slopes, 4 per Brent step (about 8 steps) and 3
-for the curvature; without it, the built-in grid (185 or 192 angles) on top.  A point whose
-maximum is near the vertical costs instead 34 values for the vertical grid, about 40
-golden-section steps of one value and 2 to 68 values for the flat width.
+14 for the range; none where the sweep's maximum is inside its angles), 8 values for the
+bracket's slopes, 4 per Brent step (about 8 steps from a grid bracket, 5 to 6 from the
+quartic's) and 3 for the curvature; without it, the built-in grid (185 or 192 angles) on
+top.  A point whose maximum is near the vertical costs instead 34 values for the vertical
+grid, about 40 golden-section steps of one value and 2 to 68 values for the flat width.
 """
 
 from __future__ import annotations
@@ -247,7 +252,13 @@ def maximise(
     idx = everyone[~vertical]
     if idx.size:
         root, ok = _interior_root(
-            objective, idx, grid, k[idx], spec.step_fraction, strict=theta is None
+            objective,
+            idx,
+            grid,
+            k[idx],
+            spec.step_fraction,
+            strict=theta is None,
+            table=table[idx],
         )
         if not ok.all():  # a caller's bracket without a sign change: bracket those afresh
             again = idx[~ok]
@@ -274,13 +285,63 @@ def _interior_root(
     fraction: float,
     *,
     strict: bool,
+    table: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The roots of the slope next to each point's best grid angle ``grid[k]``.
 
+    With the grid values ``table`` (rows for ``idx``), a point whose five values around
+    ``grid[k]`` are known is first bracketed tightly around the stationary point of their
+    quartic interpolant (:func:`_vertex_estimate`), which leaves Brent's method fewer
+    steps; a point whose tight bracket does not change sign is bracketed on the grid.
     Returns the roots and a mask of the points whose bracket changed sign; with ``strict``
     a bracket without a sign change is an error (the built-in grid), otherwise the caller
     brackets those points again.
     """
+    lo, hi = np.empty(idx.size), np.empty(idx.size)
+    fa, fb = np.empty(idx.size), np.empty(idx.size)
+    loose = np.ones(idx.size, dtype=bool)
+    if table is not None:
+        est, delta = _vertex_estimate(grid, table, k)
+        tight = np.flatnonzero(np.isfinite(est))
+        if tight.size:
+            a, b = est[tight] - delta[tight], est[tight] + delta[tight]
+            both = slope(objective, np.tile(idx[tight], 2), np.concatenate([a, b]), fraction)
+            sa, sb = both[: tight.size], both[tight.size :]
+            held = (sa > 0) & (sb < 0)
+            t = tight[held]
+            lo[t], hi[t], fa[t], fb[t] = a[held], b[held], sa[held], sb[held]
+            loose[t] = False
+    rest = np.flatnonzero(loose)
+    if rest.size:
+        lo[rest], hi[rest], fa[rest], fb[rest] = _grid_bracket(
+            objective, idx[rest], grid, k[rest], fraction
+        )
+    ok = (fa == 0.0) | (fb == 0.0) | ((fa > 0) != (fb > 0))
+    if strict and not ok.all():
+        i = int(np.flatnonzero(~ok)[0])
+        raise RuntimeError(
+            f"the slope does not change sign on [{lo[i]!r}, {hi[i]!r}] rad (point {idx[i]}): "
+            "the objective is not unimodal there"
+        )
+    root = np.full(idx.size, np.nan)
+    good = np.flatnonzero(ok)
+    if good.size:
+        root[good] = brent_many(
+            lambda i, t: slope(objective, idx[good[i]], t, fraction),
+            lo[good],
+            hi[good],
+            fa[good],
+            fb[good],
+            xtol=ROOT_XTOL,
+            rtol=ROOT_RTOL,
+        )
+    return root, ok
+
+
+def _grid_bracket(
+    objective: Objective, idx: np.ndarray, grid: np.ndarray, k: np.ndarray, fraction: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The half of ``[grid[k-1], grid[k+1]]`` where the slope changes sign, and its slopes."""
     at = grid[k]
     s_at = slope(objective, idx, at, fraction)
     rising = s_at > 0
@@ -302,28 +363,80 @@ def _interior_root(
         hi[searching] = trial
         s_far[searching] = slope(objective, idx[searching], trial, fraction)
         searching = searching[s_far[searching] >= 0]
-    fa = np.where(rising, s_at, s_far)
-    fb = np.where(rising, s_far, s_at)
-    ok = (fa == 0.0) | (fb == 0.0) | ((fa > 0) != (fb > 0))
-    if strict and not ok.all():
-        i = int(np.flatnonzero(~ok)[0])
-        raise RuntimeError(
-            f"the slope does not change sign on [{lo[i]!r}, {hi[i]!r}] rad (point {idx[i]}): "
-            "the objective is not unimodal there"
-        )
-    root = np.full(idx.size, np.nan)
-    good = np.flatnonzero(ok)
-    if good.size:
-        root[good] = brent_many(
-            lambda i, t: slope(objective, idx[good[i]], t, fraction),
-            lo[good],
-            hi[good],
-            fa[good],
-            fb[good],
-            xtol=ROOT_XTOL,
-            rtol=ROOT_RTOL,
-        )
-    return root, ok
+    return lo, hi, np.where(rising, s_at, s_far), np.where(rising, s_far, s_at)
+
+
+#: The tight bracket's half-width is this many times the estimate's error (the distance
+#: between the quartic and the cubic interpolants' stationary points) ...
+_ESTIMATE_SAFETY = 8.0
+#: ... and at least this, relative to the angle: above the slope's noise (~1e-11 rad).
+_ESTIMATE_FLOOR = 1e-9
+
+
+def _vertex_estimate(
+    grid: np.ndarray, table: np.ndarray, k: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """A guess of each maximiser from the grid values around ``grid[k]``, and its margin.
+
+    The stationary point of the quartic through the five values ``k-2 .. k+2`` (Newton's
+    method on the interpolant's derivative from the parabola's vertex), and a half-width
+    ``delta``: :data:`_ESTIMATE_SAFETY` times its distance from the cubic's through the four
+    values nearest it, at least :data:`_ESTIMATE_FLOOR` times the angle.  The guess only
+    places a bracket, which the caller checks by the slope's sign: no accuracy rests on
+    it.  NaN where the five values are not all finite or ``[guess - delta, guess + delta]``
+    leaves ``(grid[k-1], grid[k+1])`` or reaches the vertical.
+    """
+    est = np.full(k.size, np.nan)
+    delta = np.full(k.size, np.nan)
+    inner = np.flatnonzero((k >= 2) & (k <= grid.size - 3))
+    if inner.size == 0:
+        return est, delta
+    kk = inner[:, None]
+    cols = k[inner, None] + np.arange(-2, 3)
+    x0 = grid[k[inner]]
+    scale = 0.5 * (grid[k[inner] + 1] - grid[k[inner] - 1])
+    x = (grid[cols] - x0[:, None]) / scale[:, None]
+    y = table[kk, cols]
+    fine = np.isfinite(y).all(axis=1)
+    x, y = x[fine], y[fine] - y[fine, 2:3]
+    inner, x0, scale = inner[fine], x0[fine], scale[fine]
+
+    def stationary(xs: np.ndarray, ys: np.ndarray, start: np.ndarray) -> np.ndarray:
+        """Newton on the derivative of the interpolant through ``(xs, ys)`` (rows)."""
+        deg = xs.shape[1]
+        c = np.linalg.solve(xs[:, :, None] ** np.arange(deg), ys[:, :, None])[:, :, 0]
+        u = start.copy()
+        m = np.arange(1, deg)
+        with np.errstate(all="ignore"):
+            for _ in range(8):
+                d1 = (c[:, 1:] * m * u[:, None] ** (m - 1)).sum(axis=1)
+                d2 = (c[:, 2:] * m[1:] * (m[1:] - 1) * u[:, None] ** (m[1:] - 2)).sum(axis=1)
+                u = u - d1 / d2
+        return u
+
+    # The parabola through k-1, k, k+1 starts Newton's method.
+    xm, ym = x[:, 1:4], y[:, 1:4]
+    with np.errstate(all="ignore"):
+        a2 = (
+            (ym[:, 2] - ym[:, 1]) / (xm[:, 2] - xm[:, 1])
+            - (ym[:, 1] - ym[:, 0]) / (xm[:, 1] - xm[:, 0])
+        ) / (xm[:, 2] - xm[:, 0])
+        a1 = (ym[:, 2] - ym[:, 0]) / (xm[:, 2] - xm[:, 0]) - a2 * (xm[:, 2] + xm[:, 0])
+        start = np.clip(-a1 / (2.0 * a2), -1.0, 1.0)
+    start = np.where(np.isfinite(start), start, 0.0)
+    u4 = stationary(x, y, start)
+    right = u4 > 0.0  # the cubic through the four values nearest the guess
+    x3 = np.where(right[:, None], x[:, 1:], x[:, :4])
+    y3 = np.where(right[:, None], y[:, 1:], y[:, :4])
+    u3 = stationary(x3, y3, u4)
+    guess = x0 + scale * u4
+    half = np.maximum(_ESTIMATE_SAFETY * scale * np.abs(u4 - u3), _ESTIMATE_FLOOR * x0)
+    lo_ok = guess - half > grid[k[inner] - 1]
+    hi_ok = (guess + half < grid[k[inner] + 1]) & (guess + half < _RIGHT_ANGLE)
+    use = np.isfinite(guess) & np.isfinite(half) & lo_ok & hi_ok
+    est[inner[use]] = guess[use]
+    delta[inner[use]] = half[use]
+    return est, delta
 
 
 def _curvature_uncertainty(

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import itertools
 import json
 import math
 import os
@@ -193,6 +194,32 @@ def run_study(root: Path, name: str, config: dict | None, cores: int, sample: in
     return record
 
 
+def scaling(results: list[dict]) -> dict:
+    """How the time per point varies with the study's size.
+
+    ``per_point_spread_from_1e3``: largest over smallest wall time per point among the studies
+    of 10^3 points and more (the target: within 2x).  ``marginal_ms_per_point``: the extra
+    wall time per extra point between consecutive sizes, which removes the fixed cost of a
+    study (Snakemake's start, the study-wide jobs) and shows whether the per-point cost grows.
+    ``fixed_s``: that fixed cost, the intercept of the first two sizes' line.
+    """
+    rows = sorted(results, key=lambda r: r["points"])
+    out: dict = {}
+    big = [r["s_per_point"] for r in rows if r["points"] >= 1_000]
+    if len(big) >= 2:
+        out["per_point_spread_from_1e3"] = max(big) / min(big)
+    marginal = {}
+    for a, b in itertools.pairwise(rows):
+        slope = (b["wall_s"] - a["wall_s"]) / (b["points"] - a["points"])
+        marginal[f"{a['points']}-{b['points']}"] = round(1e3 * slope, 3)
+    if marginal:
+        out["marginal_ms_per_point"] = marginal
+        a, b = rows[0], rows[1]
+        slope = (b["wall_s"] - a["wall_s"]) / (b["points"] - a["points"])
+        out["fixed_s"] = round(a["wall_s"] - slope * a["points"], 2)
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--max-points", type=int, default=100_000, help="largest study to run")
@@ -228,10 +255,7 @@ def main() -> None:
         "load_average_at_end": os.getloadavg(),
         "results": results,
     }
-    per_point = {r["points"]: r["s_per_point"] for r in results if "points" in r}
-    if 1_000 in per_point and max(per_point) > 1_000:
-        spread = [v for k, v in per_point.items() if k >= 1_000]
-        record["per_point_spread_from_1e3"] = max(spread) / min(spread)
+    record.update(scaling([r for r in results if "points" in r]))
     args.output.write_text(json.dumps(record, indent=2) + "\n")
     print("\n| study | points | jobs | DAG s | wall s | ms/point | engine s | ratio | peak MB |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")

@@ -9,6 +9,7 @@ import pytest
 
 import arcmax
 from arcmax.science import weak_drag as wd
+from arcmax.science.engine_map import model_args
 
 
 def test_theta0_is_the_vacuum_optimum():
@@ -26,7 +27,7 @@ def test_quadrature_is_converged(p):
 def test_first_order_arc_length_matches_engine(p, theta_deg):
     # (L(beta) - L(0)) / beta at beta = h / 2^k, Richardson-extrapolated, is L1(theta).
     theta = math.radians(theta_deg)
-    args = wd._model_args(p)
+    args = model_args(p)
     betas = 1e-3 / 2.0 ** np.arange(4)
     l0 = arcmax.sweep_arrays("vacuum", [theta])["arc_length"][0]
     quotients = [

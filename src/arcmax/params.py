@@ -14,20 +14,24 @@ from numbers import Real
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-#: Models and the velocity exponent ``p`` of the drag ``F/m = -n |v|^(p-1) v`` they stand for.
-MODEL_EXPONENTS: dict[str, float | None] = {
-    "vacuum": 0.0,
-    "linear": 1.0,
-    "quadratic": 2.0,
-    "power": None,
-}
-MODELS: tuple[str, ...] = tuple(MODEL_EXPONENTS)
+from arcmax.models import FREE_MODEL, MODEL_EXPONENTS, MODEL_TABLE, MODELS, P_RANGE
+
+__all__ = [
+    "BETA_MAX",
+    "MODELS",
+    "MODEL_EXPONENTS",
+    "P_RANGE",
+    "SCALE_RANGE",
+    "THETA_MIN_RAD",
+    "LaunchProblem",
+    "Medium",
+    "check_angles",
+    "make_medium",
+]
 
 #: Largest dimensionless drag number ``beta = n v0^p / g`` for which the accuracy is promised
 #: (tested against mpmath at 1e4, 1e5 and 1e6 for every model: tests/test_engine_strong_drag.py).
 BETA_MAX = 1.0e6
-#: Range of the exponent ``p`` for which the accuracy is promised and tested.
-P_RANGE = (0.25, 4.0)
 #: Supported range of the length scale ``v0^2/g`` and the time scale ``v0/g`` (in the user's
 #: units).  Outputs are these scales times dimensionless values between ~1e-200 (the apex of
 #: the smallest angle, ``THETA_MIN_RAD^2/2``) and 2, so both ends stay normal doubles
@@ -40,13 +44,13 @@ THETA_MIN_RAD = 1e-100
 
 
 @dataclass(frozen=True)
-class Medium:
+class LaunchProblem:
     """A validated launch problem: drag model, its parameters, speed and gravity.
 
     Attributes
     ----------
     model : str
-        ``"vacuum"``, ``"linear"``, ``"quadratic"`` or ``"power"``.
+        One of :data:`MODELS` (the models table, :mod:`arcmax.models`).
     n : float
         Drag strength in ``F/m = -n |v|^(p-1) v``; units 1/s for p = 1, 1/m for p = 2,
         m^(1-p) s^(p-2) in general.  Zero for vacuum.
@@ -67,7 +71,7 @@ class Medium:
     @property
     def beta(self) -> float:
         """The dimensionless drag number ``n v0^p / g`` (0 in vacuum)."""
-        if self.model == "vacuum" or self.n == 0.0:
+        if not MODEL_TABLE[self.model].has_drag or self.n == 0.0:
             return 0.0
         return _drag_number(self.n, self.v0, self.g, self.p)
 
@@ -82,6 +86,11 @@ class Medium:
     def time_scale(self) -> float:
         """``v0 / g``, seconds."""
         return self.v0 / self.g
+
+
+#: The former name of :class:`LaunchProblem` (it holds a whole launch, not only a medium),
+#: kept while modules outside the models work still import it.
+Medium = LaunchProblem
 
 
 def _drag_number(n: float, v0: float, g: float, p: float) -> float:
@@ -138,8 +147,8 @@ def make_medium(
     v0: float = 1.0,
     g: float = 1.0,
     p: float | None = None,
-) -> Medium:
-    """Check the parameters of a launch and return them as a :class:`Medium`.
+) -> LaunchProblem:
+    """Check the parameters of a launch and return them as a :class:`LaunchProblem`.
 
     Parameters
     ----------
@@ -158,14 +167,14 @@ def make_medium(
 
     Returns
     -------
-    Medium
+    LaunchProblem
 
     Raises
     ------
     ValueError
         Naming the argument, its value and what is allowed.
     """
-    if not isinstance(model, str) or model not in MODEL_EXPONENTS:
+    if not isinstance(model, str) or model not in MODEL_TABLE:
         raise ValueError(f"model must be one of {', '.join(MODELS)}; got {model!r}")
     n_ = _real("n", n)
     v0_ = _real("v0", v0)
@@ -176,29 +185,30 @@ def make_medium(
         raise ValueError(f"v0 must be > 0, got {v0!r}")
     if g_ <= 0:
         raise ValueError(f"g must be > 0, got {g!r}")
-    fixed = MODEL_EXPONENTS[model]
+    entry = MODEL_TABLE[model]
+    fixed = entry.exponent
     if fixed is None:
         if p is None:
             raise ValueError(
-                "p is required for model 'power': give an exponent "
+                f"p is required for model {model!r}: give an exponent "
                 f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
             )
         p_ = _real("p", p)
         if p_ <= 0:
-            raise ValueError(f"p must be > 0 for model 'power', got {p!r}")
+            raise ValueError(f"p must be > 0 for model {model!r}, got {p!r}")
         if not P_RANGE[0] <= p_ <= P_RANGE[1]:
             raise ValueError(
-                f"p must lie in [{P_RANGE[0]:g}, {P_RANGE[1]:g}] for model 'power', the range "
+                f"p must lie in [{P_RANGE[0]:g}, {P_RANGE[1]:g}] for model {model!r}, the range "
                 f"over which the accuracy is promised and tested; got {p!r}"
             )
     else:
-        if p is not None and not (model == "vacuum" or _real("p", p) == fixed):
+        if p is not None and not (not entry.has_drag or _real("p", p) == fixed):
             raise ValueError(
                 f"p={p!r} contradicts model {model!r}, whose exponent is {fixed:g}; "
-                "omit p or use model 'power'"
+                f"omit p or use model {FREE_MODEL!r}"
             )
         p_ = fixed
-    if model == "vacuum":
+    if not entry.has_drag:
         n_ = 0.0
     lo, hi = SCALE_RANGE
     for what, log10 in (
@@ -212,7 +222,7 @@ def make_medium(
                 "times dimensionless values down to ~1e-200, which must stay representable; "
                 "choose other units"
             )
-    medium = Medium(model=model, n=n_, v0=v0_, g=g_, p=p_)
+    medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
     if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
         raise ValueError(
             f"the drag number beta = n*v0**p/g = {medium.beta:.6g} (n={n!r}, v0={v0!r}, "

@@ -16,17 +16,24 @@ from numpy.typing import ArrayLike
 from scipy.integrate import solve_ivp
 
 from arcmax.engine import evaluate
-from arcmax.params import Medium, check_angles, make_medium
+from arcmax.models import MODEL_TABLE
+from arcmax.params import LaunchProblem, check_angles, make_medium
 
 
-def _closed_form(medium: Medium, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _closed_form(
+    medium: LaunchProblem, theta: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     c, s, v0, g, n = np.cos(theta), np.sin(theta), medium.v0, medium.g, medium.n
-    if medium.model == "vacuum" or n == 0.0:
+    if not MODEL_TABLE[medium.model].has_drag or n == 0.0:
         return v0 * c * t, v0 * s * t - 0.5 * g * t**2
     # x = v0 c (1 - e^{-nt})/n,  y = (v0 s + g/n)(1 - e^{-nt})/n - g t/n
     decay = -np.expm1(-n * t) / n
     return v0 * c * decay, (v0 * s + g / n) * decay - g * t / n
 
+
+#: Exponents of the models whose paths have closed forms (vacuum p = 0, linear p = 1); the
+#: others, and model ``power`` whatever its p, are integrated.
+CLOSED_FORM_EXPONENTS = (0.0, 1.0)
 
 #: Most samples per path: far beyond any figure's resolution.
 MAX_SAMPLES = 100_000
@@ -35,7 +42,9 @@ MAX_SAMPLES = 100_000
 MAX_RHS_EVALUATIONS = 200_000
 
 
-def _integrated(medium: Medium, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _integrated(
+    medium: LaunchProblem, theta: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     n, g, p, v0 = medium.n, medium.g, medium.p, medium.v0
     calls = [0]
 
@@ -131,7 +140,7 @@ def trajectory(
     frames = []
     for th, tf in zip(theta, flight, strict=True):
         t = np.linspace(0.0, tf, samples)
-        closed = medium.model in ("vacuum", "linear")
+        closed = MODEL_TABLE[medium.model].exponent in CLOSED_FORM_EXPONENTS
         x, y = (_closed_form if closed else _integrated)(medium, float(th), t)
         y[-1] = 0.0  # the landing point, exactly
         frames.append(

@@ -3,6 +3,7 @@
 import os
 import sys
 
+from arcmax.models import MODEL_PATTERN
 from arcmax.study import (
     ConfigError,
     load_study,
@@ -93,7 +94,7 @@ MB_PER_POINT_ANGLE = 0.001
 
 wildcard_constraints:
     study=STUDY.name,
-    model="vacuum|linear|quadratic|power",
+    model=MODEL_PATTERN,
     shard=r"[0-9]{4}",
 
 

@@ -1,0 +1,200 @@
+"""Validating a config: :func:`load_study` runs every check and builds the :class:`Study`.
+
+The checks, first against ``workflow/schemas/config.schema.yaml`` with
+:func:`snakemake.utils.validate`, then for what a schema cannot say: finite numbers, angle grids
+that close, fit degrees below the number of angles, drag numbers in range, a well-formed grid
+sheet, paths that fit the file system.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+from arcmax.models import MODELS, MODELS_WITH_DRAG
+from arcmax.study.angles import angle_grid_deg, check_smallest_angle
+from arcmax.study.config import _check_finite, _coerce_numbers, _load_yaml, _schema_validate, _show
+from arcmax.study.errors import ConfigError
+from arcmax.study.expand import _grid_points, _read_sheet, _sorted_points
+from arcmax.study.featured import _featured
+from arcmax.study.grid import DEFAULT_SHARD_SIZE, GridPoint, Study
+from arcmax.study.paths import check_path_lengths
+
+
+def _check_media(points: Sequence[GridPoint], g: float, source: str) -> None:
+    """Check every point as :func:`arcmax.params.make_medium` would, without one call a point.
+
+    The drag number ``beta = n v0^p / g`` of all points is computed at once (numpy) against
+    :data:`arcmax.params.BETA_MAX`, read at call time; :func:`~arcmax.params.make_medium`
+    itself runs on the point of largest beta of each medium and on one point of each
+    distinct ``n`` and ``v0``, so that every check of a single value it makes (signs,
+    ranges, the exponent's range) applies to every point.  A failing point is reported
+    with its path and make_medium's own message.
+    """
+    import numpy as np
+
+    from arcmax import params
+
+    def fail(point: GridPoint) -> None:
+        where = f"{source} point {point.partition} (g = {g!r})"
+        try:
+            params.make_medium(**point.engine_kwargs(g))
+        except ValueError as err:
+            raise ConfigError(f"{where}: {err}") from None
+        except ArithmeticError:
+            raise ConfigError(
+                f"{where}: beta = n v0^p / g overflows; it must be at most {params.BETA_MAX:g}"
+            ) from None
+
+    if not points:
+        return
+    n = np.array([pt.n for pt in points])
+    v0 = np.array([pt.v0 for pt in points])
+    p = np.array([pt.p for pt in points])
+    drag = np.array([pt.model in MODELS_WITH_DRAG for pt in points])
+    with np.errstate(over="ignore", invalid="ignore"):
+        beta = np.where(drag, n * v0**p / g, 0.0)
+    bad = ~(beta <= params.BETA_MAX * (1 + 1e-9))  # also catches overflow to inf or nan
+    if bad.any():
+        point = points[int(np.flatnonzero(bad)[0])]
+        fail(point)
+        raise ConfigError(  # pragma: no cover - make_medium refuses it first
+            f"{source} point {point.partition} (g = {g!r}): beta = {beta[bad][0]:.6g} "
+            f"exceeds {params.BETA_MAX:g}"
+        )
+    rank = {model: i for i, model in enumerate(MODELS)}
+    code = np.fromiter((rank[pt.model] for pt in points), dtype=int, count=len(points))
+    # The point of largest beta of each medium (model, p): the last of its group when sorted
+    # by (model, p, beta).
+    by_medium = np.lexsort((beta, p, code))
+    last = np.ones(len(points), dtype=bool)
+    last[:-1] = (code[by_medium][1:] != code[by_medium][:-1]) | (
+        p[by_medium][1:] != p[by_medium][:-1]
+    )
+    chosen: set[int] = set(by_medium[last].tolist())
+    for values in (n, v0):
+        chosen.update(int(i) for i in np.unique(values, return_index=True)[1])
+    for i in sorted(chosen):
+        fail(points[i])
+
+
+def _check_study_name(name: str, pattern: str) -> None:
+    """A plain name, matched in full (``$`` alone would let ``"nl\\n"`` through).
+
+    ``pattern`` is the schema's pattern of ``study`` (a folder under ``results/`` and a file
+    name), which the schema itself matches with ``re.search``.
+    """
+    if not re.fullmatch(pattern, name):
+        raise ConfigError(
+            f"study = {name!r}: must be a plain name: a letter or digit, then letters, digits, "
+            "'_' or '-' (the whole name; no spaces, slashes or line breaks)"
+        )
+
+
+def load_study(
+    config: dict[str, Any],
+    schema: str | Path,
+    sheet_schema: str | Path | None = None,
+    base_dir: str | Path = ".",
+    warn: Callable[[str], None] | None = None,
+) -> Study:
+    """Validate a config and build its :class:`Study`.
+
+    The checks, in order: YAML 1.2 numbers left as strings by YAML 1.1 (``1e-3``) read as
+    numbers where the schema wants one; no NaN or infinity; the schema; the study name (a
+    full match); the grid (axes as lists or ranges, exactly one of ``n`` and ``beta``,
+    canonical values distinct, at most :data:`MAX_GRID_POINTS` points) or the grid sheet;
+    every point's medium (:func:`_check_media`, with :data:`arcmax.params.BETA_MAX`); the
+    angle grid; the fit degrees; the featured points; the lengths of every path the study
+    writes.  A grid of 10^5 points is checked in a fraction of a second.
+
+    Parameters
+    ----------
+    config : dict
+        The Snakemake config.  Defaults from the schema are filled in, in place.
+    schema : path
+        ``workflow/schemas/config.schema.yaml``.
+    sheet_schema : path, optional
+        ``workflow/schemas/grid_sheet.schema.yaml``, to validate the rows of a grid sheet.
+    base_dir : path, default "."
+        Folder that a relative ``grid_sheet`` path is relative to (the working directory),
+        and where the study's paths are measured.
+    warn : callable, optional
+        Called with each warning (figures that cannot be drawn); by default
+        :func:`warnings.warn`.
+
+    Returns
+    -------
+    Study
+
+    Raises
+    ------
+    ConfigError
+        With one line naming the key, its value and what is allowed.
+    """
+    if warn is None:
+        import warnings
+
+        def warn(message: str) -> None:
+            warnings.warn(message, stacklevel=3)
+
+    rules = _load_yaml(schema)
+    _coerce_numbers(config, rules)  # first: "1e999" is read as inf
+    _check_finite(config, [])
+    _schema_validate(config, schema)
+    _check_study_name(config["study"], rules["properties"]["study"]["pattern"])
+    g = float(config["g"])
+    sheet = config.get("grid_sheet")
+    betas: list[float] = []
+    axes: dict[str, tuple[float, ...]] = {}
+    row_order: list[GridPoint] | None = None
+    if sheet and config.get("grid"):
+        raise ConfigError(
+            f"grid_sheet = {sheet!r} and grid = {_show(config['grid'])}: give one of them"
+        )
+    if sheet:
+        points = row_order = _read_sheet(Path(base_dir) / sheet, sheet_schema)
+        source = "grid_sheet"
+    else:
+        if "grid" not in config:
+            raise ConfigError(
+                "grid is missing: give grid (axes model, v0, n or beta, p) or grid_sheet"
+            )
+        points, betas, axes = _grid_points(config["grid"], g)
+        source = "grid"
+    points, betas = _sorted_points(points, betas)
+    _check_media(points, g, source)
+
+    angles_cfg = config["angles"]
+    angles = angle_grid_deg(
+        float(angles_cfg["start"]), float(angles_cfg["stop"]), float(angles_cfg["step"])
+    )
+    degrees = tuple(int(d) for d in config["fit"]["degrees"])
+    if not degrees:
+        raise ConfigError("fit.degrees = []: must list at least 1 polynomial degree (>= 1)")
+    for i, degree in enumerate(degrees):
+        if degree >= len(angles):
+            raise ConfigError(
+                f"fit.degrees[{i}] = {degree!r}: must be below the number of swept angles "
+                f"({len(angles)})"
+            )
+    traj = tuple(float(a) for a in config["plots"]["trajectory_angles"])
+    for i, angle in enumerate(traj):
+        check_smallest_angle(f"plots.trajectory_angles[{i}]", angle)
+    featured = _featured(config, points, row_order, betas, axes, g, warn)
+    study = Study(
+        name=config["study"],
+        g=g,
+        points=tuple(points),
+        angles_deg=angles,
+        fit_degrees=degrees,
+        trajectory_angles_deg=traj,
+        featured=featured,
+        config=config,
+        betas=tuple(betas),
+        shard_size=int(config.get("shard_size", DEFAULT_SHARD_SIZE)),
+    )
+    check_path_lengths(study, base_dir)
+    return study

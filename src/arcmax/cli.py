@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from arcmax.params import MODELS
+from arcmax.models import FREE_MODEL, MODEL_EXPONENTS, MODEL_TABLE, MODELS, P_RANGE
 
 DESCRIPTION = """\
 arcmax: the launch angle that maximises a projectile's arc length, in vacuum and in media
@@ -171,7 +171,10 @@ def _medium_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--v0", type=float, default=1.0, help="launch speed, m/s (default 1)")
     parser.add_argument("--g", type=float, default=1.0, help="gravity, m/s^2 (default 1)")
     parser.add_argument(
-        "--p", type=float, default=None, help="velocity exponent, model 'power' only (0.25-4)"
+        "--p",
+        type=float,
+        default=None,
+        help=f"velocity exponent, model {FREE_MODEL!r} only ({P_RANGE[0]:g}-{P_RANGE[1]:g})",
     )
 
 
@@ -191,12 +194,17 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(
         dest="command", required=True, parser_class=_Parser, metavar="command"
     )
-    opt = sub.add_parser(
+
+    def command(name: str, help: str, description: str, epilog: str) -> argparse.ArgumentParser:
+        return sub.add_parser(
+            name, help=help, description=description, epilog=epilog, formatter_class=raw
+        )
+
+    opt = command(
         "optimum",
         help="the launch angle that maximises the arc length",
         description="The launch angle that maximises the arc length, and the flight there.",
         epilog=OPTIMUM_EPILOG,
-        formatter_class=raw,
     )
     _medium_args(opt)
     opt.add_argument(
@@ -206,27 +214,25 @@ def build_parser() -> argparse.ArgumentParser:
         help="what the angle maximises (default arc_length)",
     )
     opt.add_argument("--json", action="store_true", help="print one JSON object (null: unbounded)")
-    swp = sub.add_parser(
+    swp = command(
         "sweep",
         help="arc length, flight time, range, ... over launch angles",
         description="Arc length, flight time, range, apex height and impact over launch angles.",
         epilog=SWEEP_EPILOG.format(max_angles=MAX_ANGLES),
-        formatter_class=raw,
     )
     _medium_args(swp)
     swp.add_argument(
         "--angles", required=True, help="degrees: start:stop:step (stop included) or a,b,c"
     )
     swp.add_argument("-o", "--output", help="write Parquet (.parquet) or CSV (.csv) here")
-    ver = sub.add_parser(
+    ver = command(
         "verify",
         help="check a study archive against its manifest",
         description="Check a study archive against its manifest.",
         epilog=VERIFY_EPILOG,
-        formatter_class=raw,
     )
     ver.add_argument("archive", help="path to results/<study>.tar.gz")
-    chk = sub.add_parser(
+    chk = command(
         "check-config",
         help="validate a study config as the pipeline would, naming file and line",
         description=(
@@ -236,7 +242,6 @@ def build_parser() -> argparse.ArgumentParser:
             "Snakemake merges it; prints the study's size. Run it from the repository root."
         ),
         epilog="example:\n  arcmax check-config config/studies/survey.yaml",
-        formatter_class=raw,
     )
     chk.add_argument("config", nargs="?", default=DEFAULT_CONFIG, help="a study config (YAML)")
     return parser
@@ -244,15 +249,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _medium(args: argparse.Namespace) -> dict[str, float | None]:
     """The engine's keyword arguments; refuses drag settings that the model would ignore."""
-    if args.model == "vacuum":
-        if args.n not in (None, 0.0):
-            raise ValueError(
-                f"--n {_plain(args.n)}: model 'vacuum' has no drag; leave out --n "
-                "or choose linear, quadratic or power"
-            )
-    if args.model != "power" and args.p is not None:
+    model = MODEL_TABLE[args.model]
+    if not model.has_drag and args.n not in (None, 0.0):
+        *others, last = [m.name for m in MODEL_TABLE.values() if m.has_drag]
         raise ValueError(
-            f"--p {_plain(args.p)}: only model 'power' takes an exponent "
+            f"--n {_plain(args.n)}: model {model.name!r} has no drag; leave out --n "
+            f"or choose {', '.join(others)} or {last}"
+        )
+    if not model.free_exponent and args.p is not None:
+        raise ValueError(
+            f"--p {_plain(args.p)}: only model {FREE_MODEL!r} takes an exponent "
             f"(model {args.model!r} has a fixed one)"
         )
     return {"n": args.n or 0.0, "v0": args.v0, "g": args.g, "p": args.p}
@@ -391,8 +397,6 @@ def _run(args: argparse.Namespace) -> int:
             raise ValueError(f"-o {args.output}: cannot write it ({err.strerror})") from None
         print(f"arcmax: wrote {len(frame)} angles to {args.output}", file=sys.stderr)
     else:
-        from arcmax.params import MODEL_EXPONENTS
-
         fixed = MODEL_EXPONENTS[args.model]
         _print_sweep(frame, float(fixed if fixed is not None else args.p))
     return 0

@@ -1,0 +1,92 @@
+"""Dependencies run one way (issue 10): workflow -> scripts -> API -> core.
+
+Checked two ways: by parsing every import of the core's modules (``ast``, so that an import
+inside a function counts too), and by importing a module in a fresh interpreter and listing
+what it loaded.
+"""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+
+import pytest
+from workflow_helpers import REPO
+
+SRC = REPO / "src" / "arcmax"
+
+#: The numerical core: floats and arrays in, arrays out.
+CORE = [*sorted((SRC / "core").glob("*.py")), SRC / "engine.py"]
+
+#: What the core may import from arcmax: itself, the validated parameters and the models table.
+CORE_MAY_IMPORT = ("arcmax.core", "arcmax.engine", "arcmax.params", "arcmax.models")
+
+#: What the core never imports, inside arcmax or outside: tables, files, figures, workflow.
+CORE_NEVER = ("pandas", "pyarrow", "matplotlib", "snakemake", "yaml")
+
+
+def _imports(path) -> set[str]:
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            out.add(node.module)
+        elif isinstance(node, ast.ImportFrom):  # relative: resolve against the package
+            package = ".".join(path.relative_to(SRC.parent).with_suffix("").parts[:-1])
+            parts = package.split(".")[: len(package.split(".")) - node.level + 1]
+            out.add(".".join([*parts, *([node.module] if node.module else [])]))
+        elif isinstance(node, ast.Import):
+            out.update(alias.name for alias in node.names)
+    return out
+
+
+@pytest.mark.parametrize("path", CORE, ids=lambda p: p.name)
+def test_core_imports_no_tables_io_plots_or_workflow(path) -> None:
+    """Exact, by parsing: the core imports only itself, params and models, and no I/O."""
+    for module in _imports(path):
+        top = module.split(".")[0]
+        assert top not in CORE_NEVER, f"{path.name} imports {module}"
+        if top == "arcmax":
+            assert module.startswith(CORE_MAY_IMPORT), f"{path.name} imports {module}"
+
+
+def _loaded(statement: str) -> set[str]:
+    code = f"import sys\n{statement}\nprint('\\n'.join(sorted(sys.modules)))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return set(done.stdout.split())
+
+
+def test_core_loads_no_tables_io_plots_or_study() -> None:
+    """Exact, by importing: the engine's import loads no table, I/O, plot or study module."""
+    loaded = _loaded("import arcmax.engine, arcmax.core")
+    bad = {m for m in loaded if m.split(".")[0] in CORE_NEVER}
+    bad |= {
+        m
+        for m in loaded
+        if m.startswith("arcmax.") and not m.startswith(CORE_MAY_IMPORT) and m != "arcmax"
+    }
+    assert not bad, sorted(bad)
+
+
+def test_study_imports_no_numpy() -> None:
+    """``import arcmax.study`` (what the Snakefile imports) loads the standard library only.
+
+    Snakemake itself loads numpy and pandas; this keeps the grid bookkeeping from adding to
+    that, and light wherever else it is imported.
+    """
+    loaded = _loaded("import arcmax.study, arcmax.models")
+    bad = {m for m in loaded if m.split(".")[0] in ("numpy", "pandas", "pyarrow", "scipy", "yaml")}
+    assert not bad, sorted(bad)
+    arcmax_modules = {m for m in loaded if m.startswith("arcmax.")}
+    assert all(m.startswith(("arcmax.study", "arcmax.models")) for m in arcmax_modules), sorted(
+        arcmax_modules
+    )
+
+
+def test_study_exports_what_it_lists() -> None:
+    import arcmax.study
+
+    assert sorted(arcmax.study.__all__) == sorted(set(arcmax.study.__all__))
+    for name in arcmax.study.__all__:
+        assert hasattr(arcmax.study, name), name

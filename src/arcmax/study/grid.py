@@ -33,7 +33,7 @@ class GridPoint:
     Attributes
     ----------
     model : str
-        One of :data:`arcmax.params.MODELS`.
+        One of :data:`arcmax.models.MODELS`.
     n : float
         Drag strength (0 for vacuum, whose ``n`` is ignored).
     v0 : float
@@ -112,7 +112,7 @@ class Study:
     g : float
         Gravity, m/s^2.
     points : tuple of GridPoint
-        The grid, sorted by model (in :data:`arcmax.params.MODELS` order), n, v0, p.
+        The grid, sorted by model (in :data:`arcmax.models.MODELS` order), n, v0, p.
     angles_deg : tuple of float
         The swept launch angles, degrees.
     fit_degrees : tuple of int

@@ -9,7 +9,7 @@ Run as ``uv run python benchmarks/engine.py``.  For each model (n = v0 = g = 1, 
   state, timed on 200 of those angles;
 - the largest relative error in arc length, flight time and range of both, against the
   reference: DOP853 at ``rtol=1e-13`` with flight-scaled absolute tolerances
-  (:mod:`arcmax.reference`), on the same 200 angles.
+  (``tests/dop853_reference.py``), on the same 200 angles.
 
 It also measures the batched entry point :func:`arcmax.engine.dimensionless_flights` on
 100 log-spaced drag numbers (1e-3 to 1e3) x 180 angles per model (pairs per second), and the
@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import sys
 import time
 from functools import partial
 from pathlib import Path
@@ -33,7 +34,10 @@ from scipy.integrate import solve_ivp
 
 import arcmax
 from arcmax.engine import dimensionless_flights
-from arcmax.reference import reference_sweep
+
+# The DOP853 oracle is test code, not part of the package: import it from the tests.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from dop853_reference import reference_sweep
 
 CASES = [("vacuum", None), ("linear", None), ("quadratic", None), ("power", 1.5)]
 SWEEP_SIZE = 20_000

@@ -10,6 +10,7 @@ import itertools
 import mpmath as mp
 import numpy as np
 import pytest
+from dop853_reference import reference_sweep
 from mp_reference import mp_flight, mp_flight_z
 
 import arcmax
@@ -17,7 +18,6 @@ from arcmax.core.hodograph import hodograph_flight
 from arcmax.core.linear import linear_flight
 from arcmax.engine import dimensionless_flight, dimensionless_flights
 from arcmax.params import make_medium
-from arcmax.reference import reference_sweep
 
 PROMISE = 1e-10
 KEYS = ("arc_length", "flight_time", "range", "max_height", "impact_speed")

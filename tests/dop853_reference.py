@@ -1,8 +1,9 @@
-"""Time-domain reference solver: one ``scipy.integrate.solve_ivp`` per angle.
+"""Time-domain reference solver: one ``scipy.integrate.solve_ivp`` per angle (DOP853).
 
 This is the method a careful user would write, and it serves two purposes: it is the baseline of
 the benchmark (``benchmarks/engine.py``) and an independent check of the fast engine in the
-tests.  It integrates, in physical units,
+tests.  It is test code, not part of the package: users have :func:`arcmax.sweep`.  It
+integrates, in physical units,
 
 .. math::
 

@@ -11,7 +11,7 @@ machine:
   clean with every output (sweeps, optima, fits, maxima, figures; not the archive): wall
   time, per rule the number of jobs and the peak resident memory of its largest job (from
   the rules' ``benchmark:`` files), and the time per point;
-- the engine alone on the same points in this one process: ``arcmax.datasets.compute_shard``
+- the engine alone on the same points in this one process: ``arcmax.data.compute.compute_shard``
   of all points, the numerics a shard job runs, without Snakemake, files or study-wide jobs.
   ``--engine-sample K`` times K evenly spaced points instead and scales to all points
   (recorded as ``engine_points_timed``).
@@ -115,7 +115,7 @@ def peak_memory(project: Path, study: str) -> dict[str, dict[str, float]]:
 
 def engine_only(config: dict, sample: int | None) -> tuple[float, int]:
     """Seconds of compute_shard over the study's points in this process (scaled if sampled)."""
-    from arcmax.datasets import compute_shard
+    from arcmax.data.compute import compute_shard
     from arcmax.study import angle_grid_deg, make_point
 
     grid = config["grid"]

@@ -1,4 +1,4 @@
-"""Study archives (arcmax.archive): determinism, manifest, verification, unsafe members.
+"""Study archives (arcmax.data.archive): determinism, manifest, verification, unsafe members.
 
 Round trip on the session's archive (tests/configs/small.yaml): verify OK; alter one byte of a
 member in a copy, drop a member, add a member: ``arcmax verify`` names each file and exits
@@ -15,8 +15,8 @@ from pathlib import Path
 
 import pytest
 
-from arcmax.archive import archive_bytes, build_archive, verify_archive
 from arcmax.cli import main as cli_main
+from arcmax.data.archive import archive_bytes, build_archive, verify_archive
 
 
 def _members(data: bytes) -> dict[str, bytes]:
@@ -255,7 +255,7 @@ def test_verify_memory_is_bounded_by_the_metadata_cap(
     """A small archive holding a huge manifest of spaces: not read whole into memory."""
     import tracemalloc
 
-    import arcmax.archive as archive
+    import arcmax.data.archive as archive
 
     assert archive.MAX_METADATA_BYTES <= 64 << 20
     monkeypatch.setattr(archive, "MAX_METADATA_BYTES", 1 << 20)

@@ -1,4 +1,4 @@
-"""The study archive as a Workflow Run RO-Crate (arcmax.crate), validated by roc-validator.
+"""The study archive as a Workflow Run RO-Crate (arcmax.data.crate), validated by roc-validator.
 
 - The session's archive (tests/configs/small.yaml) is extracted and validated by
   ``roc-validator`` against the ``workflow-run-crate`` profile at the REQUIRED level, offline:
@@ -28,8 +28,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from arcmax.archive import archive_bytes, build_study_archive, verify_archive
-from arcmax.crate import (
+from arcmax.data.archive import archive_bytes, build_study_archive, verify_archive
+from arcmax.data.crate import (
     CRATE_METADATA,
     DATA_LICENSE,
     PAPER,

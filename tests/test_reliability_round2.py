@@ -15,8 +15,8 @@ import pytest
 import yaml
 
 import arcmax
-from arcmax.archive import verify_archive
 from arcmax.cli import main
+from arcmax.data.archive import verify_archive
 from arcmax.params import THETA_MIN_RAD
 from arcmax.study import ConfigError, load_study
 

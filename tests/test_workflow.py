@@ -23,12 +23,12 @@ from workflow_fixtures import SMALL_CONFIG
 from workflow_helpers import REPO, run_snakemake
 
 from arcmax.api import SWEEP_COLUMNS
-from arcmax.datasets import (
+from arcmax.data.columns import (
     MAXIMA_COLUMNS,
     OPTIMA_SHARD_COLUMNS,
     SWEEP_SHARD_COLUMNS,
-    read_sweeps,
 )
+from arcmax.data.shards import read_sweeps
 from arcmax.engine import METHODS
 
 POINTS = [
@@ -285,11 +285,18 @@ def test_sweep_job_starts_lean() -> None:
             imported.add(node.module or "")
         elif isinstance(node, ast.Import):
             imported.update(alias.name for alias in node.names)
-    assert imported <= {"sys", "time", "arcmax.io", "arcmax.datasets", "arcmax.study"}, imported
+    assert imported <= {
+        "sys",
+        "time",
+        "arcmax.io",
+        "arcmax.data.compute",
+        "arcmax.datasets",
+        "arcmax.study",
+    }, imported
     code = (
-        "import sys, arcmax.io, arcmax.datasets, arcmax.study\n"
+        "import sys, arcmax.io, arcmax.data.compute, arcmax.study\n"
         "from arcmax.study import make_point\n"
-        "from arcmax.datasets import compute_shard\n"
+        "from arcmax.data.compute import compute_shard\n"
         "pt = make_point('linear', 1.0, 1.0, None)\n"
         "compute_shard('linear', '0000', [pt], 1.0, [10.0, 20.0])\n"
         "bad = [m for m in sys.modules if m.split('.')[0] in ('matplotlib', 'snakemake',\n"
@@ -330,7 +337,7 @@ def test_shard_numbers_are_the_per_point_engine_and_optimum() -> None:
     sweeps agree to a few ulps and the optima to far inside their 1e-5 degree promise.
     """
     from arcmax import optimum, sweep_arrays
-    from arcmax.datasets import compute_shard
+    from arcmax.data.compute import compute_shard
     from arcmax.study import angle_grid_deg, make_point
 
     points = [make_point("power", n, v0, p) for n, v0, p in [(0.5, 1.0, 0.5), (2.0, 3.0, 1.5)]]
@@ -351,7 +358,7 @@ def test_shard_numbers_are_the_per_point_engine_and_optimum() -> None:
 
 def test_maxima_flag_a_refined_optimum_beaten_by_the_grid() -> None:
     """A refined optimum with less arc length than a swept angle is reported, not hidden."""
-    from arcmax.datasets import check_maxima
+    from arcmax.data.tables import check_maxima
 
     table = pd.DataFrame(
         {

@@ -393,7 +393,7 @@ def test_restore_then_config_change_never_archives_a_mismatch(
     assert "Traceback" not in touched.stderr
     done = run_snakemake(project, "--cores", "2", "archive", configfile=config)
     if done.returncode == 0:  # then the data were recomputed: config and data must agree
-        from arcmax.archive import verify_archive
+        from arcmax.data.archive import verify_archive
 
         assert verify_archive(_results(project) / "small.tar.gz") == []
         return
@@ -405,7 +405,7 @@ def test_restore_then_config_change_never_archives_a_mismatch(
 
 def test_verify_checks_config_against_data(tmp_path: Path, small_run: Path) -> None:
     """An archive whose config.yaml says g = 9.81 over data made with g = 1 fails verify."""
-    from arcmax.archive import build_archive, verify_archive
+    from arcmax.data.archive import build_archive, verify_archive
 
     with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
         members = {

@@ -10,18 +10,11 @@ derivative, and must be a maximum inside the swept range.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.polynomial import Polynomial
 from numpy.typing import ArrayLike
-
-if TYPE_CHECKING:  # pragma: no cover
-    import pandas as pd
-
-    from arcmax.study import GridPoint
 
 # A derivative root counts as real when its imaginary part is below this, relative to the
 # width of the swept range (companion-matrix roots of a real root carry ~1e-12 noise).
@@ -271,66 +264,11 @@ def _rows_polyval(coef: np.ndarray, x: np.ndarray) -> np.ndarray:
     return out
 
 
-def fit_rows(
-    points: Sequence[GridPoint],
-    sweep: Mapping[str, np.ndarray],
-    best: Mapping[str, np.ndarray],
-    degrees: Sequence[int],
-) -> pd.DataFrame:
-    """The :func:`fit_table` rows of one shard (sweep arrays of shape (points, angles))."""
-    import pandas as pd
+def __getattr__(name: str):
+    # The fits table moved to arcmax.data.tables; workflow/scripts/fit_polynomials.py still
+    # imports it from here.
+    if name in ("fit_rows", "fit_table"):
+        from arcmax.data import tables
 
-    top = max(degrees)
-    theta = sweep["theta_rad"][0]
-    count = len(points)
-    parts = []
-    for degree in degrees:
-        fit = fit_polynomials(theta, sweep["arc_length"], degree)
-        frame: dict[str, Any] = {
-            "model": [pt.model for pt in points],
-            **{name: best[name] for name in ("n", "v0", "g", "p", "beta")},
-            "degree": np.full(count, degree),
-        }
-        for k in range(top + 1):
-            frame[f"coef_{k}"] = fit.coefficients[:, k] if k <= degree else np.full(count, np.nan)
-        refined = best["theta_max_deg"]
-        frame.update(
-            {
-                "rms_residual": fit.rms_residual,
-                "r_squared": fit.r_squared,
-                "fit_theta_max_deg": fit.theta_max_deg,
-                "fit_arc_length_max": fit.arc_length_max,
-                "theta_max_deg": refined,
-                "fit_theta_max_error_deg": fit.theta_max_deg - refined,
-            }
-        )
-        parts.append(pd.DataFrame(frame))
-    return pd.concat(parts, ignore_index=True)
-
-
-def fit_table(
-    shards: Iterable[tuple[list[GridPoint], Mapping[str, np.ndarray], Mapping[str, np.ndarray]]],
-    degrees: Sequence[int],
-) -> pd.DataFrame:
-    """Fit every sweep with every degree: one row per (grid point, degree).
-
-    ``shards`` is :func:`arcmax.datasets.iter_shards` (one shard in memory at a time); the
-    fits are :func:`fit_polynomials`, vectorised over the shard's points.
-    Columns: ``model, n, v0, g, p, beta, degree``, the monomial coefficients ``coef_0`` ..
-    ``coef_<max degree>`` (``coef_k`` multiplies ``theta^k``, theta in rad; NaN above the
-    row's degree), ``rms_residual`` (m), ``r_squared``, ``fit_theta_max_deg``,
-    ``fit_arc_length_max`` (m), the refined ``theta_max_deg`` and
-    ``fit_theta_max_error_deg`` (fit minus refined).  Sorted by model (in
-    :data:`arcmax.params.MODELS` order), n, v0, p, degree.
-    """
-    import pandas as pd
-
-    from arcmax.params import MODELS
-
-    parts = [fit_rows(points, sweep, best, degrees) for points, sweep, best in shards]
-    table = pd.concat(parts, ignore_index=True)
-    order = table["model"].map(MODELS.index)
-    table = table.assign(_order=order).sort_values(
-        ["_order", "n", "v0", "p", "degree"], ignore_index=True, kind="stable"
-    )
-    return table.drop(columns="_order")
+        return getattr(tables, name)
+    raise AttributeError(f"module 'arcmax.fit' has no attribute {name!r}")

@@ -9,7 +9,7 @@ final one only when complete.
 :func:`verify_archive` streams an archive without extracting it and lists every problem: unsafe
 members (absolute paths, ``..``, links, devices), files missing from it, altered or unexpected
 files, duplicate members, disagreements with the RO-Crate metadata (``ro-crate-metadata.json``,
-:mod:`arcmax.crate`), and damage to the compressed stream (naming the member being read).
+:mod:`arcmax.data.crate`), and damage to the compressed stream (naming the member being read).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ _CHUNK = 1 << 20
 #: Largest manifest or crate metadata that verify reads into memory (64 MiB): the manifest of
 #: 10^5 files is about 15 MB.  A larger one is reported, not parsed.
 MAX_METADATA_BYTES = 64 << 20
-#: The RO-Crate metadata file at the top folder (arcmax.crate.CRATE_METADATA).
+#: The RO-Crate metadata file at the top folder (arcmax.data.crate.CRATE_METADATA).
 CRATE_METADATA = "ro-crate-metadata.json"
 _METADATA = (MANIFEST, CRATE_METADATA)
 
@@ -408,7 +408,7 @@ def _check_crate(
     the same ``sha256`` and ``contentSize``, and the crate must describe no other local file.
     Files the manifest check already reported (``flagged``) are not reported twice.
     """
-    from arcmax.crate import crate_files
+    from arcmax.data.crate import crate_files
 
     if crate is None:
         return [f"{top}/{CRATE_METADATA}: missing; the archive is not an RO-Crate"]
@@ -438,8 +438,8 @@ def _check_crate(
 
 
 def _consistency(config: Mapping[str, object] | None = None, version: str | None = None):
-    """A :class:`arcmax.datasets.StudyConsistency`: the data must agree with the config."""
-    from arcmax.datasets import StudyConsistency
+    """A :class:`arcmax.data.consistency.StudyConsistency`: the data must agree with the config."""
+    from arcmax.data.consistency import StudyConsistency
 
     return StudyConsistency(config, version)
 
@@ -515,17 +515,17 @@ def build_study_archive(
     source_root : path
         The folder of the root ``Snakefile``.
     environ : mapping, optional
-        Where ``SOURCE_DATE_EPOCH`` is read (default ``os.environ``; see :mod:`arcmax.crate`).
+        Where ``SOURCE_DATE_EPOCH`` is read (default ``os.environ``; see :mod:`arcmax.data.crate`).
 
     Notes
     -----
     Besides ``manifest.json`` the archive holds ``ro-crate-metadata.json``
-    (:func:`arcmax.crate.crate_metadata`), so its top folder is an RO-Crate.
+    (:func:`arcmax.data.crate.crate_metadata`), so its top folder is an RO-Crate.
     """
     import yaml
 
-    from arcmax.crate import CRATE_METADATA, SOURCE_DIR, crate_metadata, source_date_epoch
-    from arcmax.datasets import data_card
+    from arcmax.data.crate import CRATE_METADATA, SOURCE_DIR, crate_metadata, source_date_epoch
+    from arcmax.data.datacard import data_card
 
     root = Path(root)
     members: dict[str, Source] = {}

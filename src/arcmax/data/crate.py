@@ -17,7 +17,8 @@ with Process Run Crate 0.5 and Workflow RO-Crate 1.0) on RO-Crate 1.1, whose JSO
 - every file of the archive except this one and ``manifest.json`` (whose checksums cover this
   one) as a ``File`` with ``encodingFormat``, ``contentSize`` (bytes) and ``sha256``;
 - the columns of every Parquet and CSV table as ``variableMeasured`` ``PropertyValue``
-  entities with ``propertyID`` (the column name), ``unitText`` and ``description``;
+  entities with ``propertyID`` (the column name), ``unitText`` and ``description``, from the
+  column table (:mod:`arcmax.data.columns`);
 - licences: the data CC-BY-4.0 (:data:`DATA_LICENSE`), the workflow MIT (the project's);
 - ``citation``: the paper the study reproduces (:data:`PAPER`).
 
@@ -40,7 +41,7 @@ from pathlib import PurePosixPath
 from typing import Any
 from urllib.parse import unquote
 
-from arcmax.archive import file_digest
+from arcmax.data.archive import file_digest
 
 #: File name of the crate's metadata, at the crate root (RO-Crate 1.3, section "Metadata").
 CRATE_METADATA = "ro-crate-metadata.json"
@@ -96,25 +97,6 @@ MEDIA_TYPES = {
     "": "text/x-snakemake",  # Snakefile
 }
 
-#: Columns of the tables that :data:`arcmax.datasets.UNITS` and the data card do not describe:
-#: unit, description.
-_FIT_COLUMNS = {
-    "degree": ("-", "degree of the fitted polynomial"),
-    "rms_residual": ("m", "root-mean-square residual of the fit over the swept angles"),
-    "r_squared": ("-", "coefficient of determination of the fit"),
-    "fit_theta_max_deg": ("degrees", "angle of the fitted polynomial's maximum"),
-    "fit_arc_length_max": ("m", "fitted polynomial's maximum arc length"),
-    "fit_theta_max_error_deg": ("degrees", "fitted maximum's angle minus theta_max_deg"),
-    # The optimum tables (optima/ shards, maxima) of the range beside the arc length.
-    "theta_max_rad": ("rad", "the engine's refined maximising angle (root of dL/dtheta)"),
-    "range_theta_max_deg": ("degrees", "launch angle that maximises the range"),
-    "range_theta_max_uncertainty_deg": (
-        "degrees",
-        "range-maximising angles closer than this are not resolved by double precision",
-    ),
-    "range_max": ("m", "the largest range, at range_theta_max_deg"),
-}
-
 
 def media_type(name: str) -> str:
     """IANA media type of an archive member, by its suffix."""
@@ -147,36 +129,12 @@ def source_date_epoch(environ: Mapping[str, str] | None = None) -> int | None:
 def column_description(table: str, column: str) -> tuple[str | None, str]:
     """Unit and description of ``column`` of a table kind (``sweeps``, ``maxima``, ``fits``).
 
-    The unit is None for a column this module does not know, which the tests refuse.
+    From the column table (:func:`arcmax.data.columns.describe`); the unit is None for a
+    column it does not know, which the tests refuse.
     """
-    from arcmax import datasets
+    from arcmax.data.columns import describe
 
-    if table == "findings":
-        from arcmax.science.findings import FINDINGS_COLUMNS
-
-        return FINDINGS_COLUMNS.get(column, (None, "undocumented column"))
-    first, second = (
-        (datasets._SWEEP_DOCS, datasets._MAXIMA_DOCS)
-        if table == "sweeps"
-        else (datasets._MAXIMA_DOCS, datasets._SWEEP_DOCS)
-    )
-    docs = {**second, **first}
-    if column in _FIT_COLUMNS:
-        return _FIT_COLUMNS[column]
-    if column.startswith("coef_") and column[5:].isdigit():
-        k = int(column[5:])
-        unit = "m" if k == 0 else f"m/rad^{k}"
-        return unit, f"coefficient of theta^{k} (theta in rad) in the fit a + b theta + ..."
-    if column.startswith("fit_d") and column.endswith("_theta_max_deg"):
-        degree = column[5 : -len("_theta_max_deg")]
-        return "degrees", f"maximising angle of the degree-{degree} polynomial fit"
-    unit = datasets.UNITS.get(column)
-    text = docs.get(column) or (
-        "maximising angles closer than this are not resolved by double precision"
-        if column == "theta_max_uncertainty_deg"
-        else "undocumented column"
-    )
-    return unit, text
+    return describe(table, column)
 
 
 def table_columns(name: str, data: bytes | str | os.PathLike[str]) -> list[str] | None:
@@ -254,13 +212,13 @@ def crate_metadata(
     config : mapping
         The resolved config; each key (nested keys joined by ``.``) becomes a parameter.
     software : mapping of str to str
-        Package -> version (:func:`arcmax.archive.software_versions`).
+        Package -> version (:func:`arcmax.data.archive.software_versions`).
     results : list of str
         The members that are the run's results (the files under ``results/<study>/``).
     epoch : int or None
         ``SOURCE_DATE_EPOCH``, or None (see the module docstring).
     digests : mapping, optional
-        Known ``(sha256, size)`` of members (:func:`arcmax.archive.file_digest`), so that
+        Known ``(sha256, size)`` of members (:func:`arcmax.data.archive.file_digest`), so that
         large files are hashed once.
 
     Returns
@@ -586,7 +544,7 @@ def _fix_profiles(crate) -> None:
 
 
 def crate_files(document: Mapping[str, Any]) -> dict[str, tuple[str | None, str | None]]:
-    """File entities of a parsed crate: path -> (sha256, contentSize), for :mod:`arcmax.archive`.
+    """File entities of a parsed crate: path -> (sha256, contentSize), for the archive.
 
     Ids are relative URI references (``sweeps/model%3Dlinear/...``); the paths are decoded.
 

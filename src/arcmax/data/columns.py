@@ -1,0 +1,366 @@
+"""The column table: name, dtype, unit and meaning of every column of the study's datasets.
+
+One entry per column name (:data:`COLUMNS`); the tables list their columns by name
+(:data:`SWEEP_SHARD_COLUMNS`, :data:`OPTIMA_SHARD_COLUMNS`, :data:`MAXIMA_COLUMNS`, the fits'
+:func:`fit_columns`).  Everything that documents a column reads it from here: the data card
+(:mod:`arcmax.data.datacard`), the RO-Crate's ``variableMeasured`` entities
+(:mod:`arcmax.data.crate`, through :func:`describe`) and the report's maxima table (through
+:data:`UNITS`).  The Findings tables, whose columns are summary numbers rather than
+quantities of a flight, have their own table: :data:`FINDINGS`.
+
+A quantity that is both a column of a sweep (one value per angle) and of the optimum tables
+(its value at the optimum) carries both meanings: :attr:`Column.description` and
+:attr:`Column.at_optimum`.  Standard library only: the Snakemake process may import it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from arcmax.study import OPTIMUM_OBJECTIVES
+
+
+@dataclass(frozen=True)
+class Column:
+    """A dataset column.
+
+    Attributes
+    ----------
+    name : str
+        The column name in every file (Parquet and CSV).
+    dtype : str
+        Its Arrow type name (``double``, ``int64``, ``string``): the type the files hold.
+    unit : str
+        Its unit (``-`` for none), as the data card and the RO-Crate's ``unitText`` print it.
+    description : str
+        What it holds; for a flight quantity, its meaning in a sweep (one value per angle).
+    at_optimum : str or None
+        The meaning of a flight quantity in the optimum tables (optima, maxima, fits), where
+        it is the value at the refined optimum; None when :attr:`description` serves both.
+    """
+
+    name: str
+    dtype: str
+    unit: str
+    description: str
+    at_optimum: str | None = None
+
+    def meaning(self, table: str) -> str:
+        """The description of this column in a table kind (``sweeps``, ``optima``, ...)."""
+        if table == "sweeps" or self.at_optimum is None:
+            return self.description
+        return self.at_optimum
+
+
+def _table(*columns: Column) -> dict[str, Column]:
+    return {c.name: c for c in columns}
+
+
+_AT_OPTIMUM = "the engine's refined maximising angle (root of dL/dtheta)"
+_UNRESOLVED = "maximising angles closer than this are not resolved by double precision"
+
+#: Every column of the sweep and optima shards, ``maxima`` and ``fits``, by name.
+COLUMNS: dict[str, Column] = _table(
+    # The grid point: the Hive partition ``model`` and the float parameters.
+    Column("model", "string", "-", "drag model: vacuum, linear, quadratic or power"),
+    Column(
+        "n",
+        "double",
+        "1/s for linear, 1/m for quadratic, m^(1-p) s^(p-2) in general",
+        "drag strength in F/m = -n |v|^(p-1) v (0 for vacuum)",
+    ),
+    Column("v0", "double", "m/s", "launch speed"),
+    Column("g", "double", "m/s^2", "gravitational acceleration"),
+    Column("p", "double", "-", "velocity exponent of the drag (0 vacuum, 1 linear, 2 quadratic)"),
+    Column(
+        "beta", "double", "- (n v0^p / g)", "drag number n v0^p / g; theta* depends on beta alone"
+    ),
+    # The flight at one launch angle (a sweep row), or at the optimum.
+    Column("theta_rad", "double", "rad", "launch angle"),
+    Column("theta_deg", "double", "degrees", "launch angle (exactly the configured grid value)"),
+    Column("arc_length", "double", "m", "length of the path from launch back to launch height"),
+    Column(
+        "flight_time",
+        "double",
+        "s",
+        "time of flight back to launch height",
+        "time of flight at theta_max_deg",
+    ),
+    Column("range", "double", "m", "horizontal distance at landing", "range at theta_max_deg"),
+    Column("max_height", "double", "m", "apex height", "apex height at theta_max_deg"),
+    Column("impact_speed", "double", "m/s", "speed at landing"),
+    Column(
+        "impact_angle_deg",
+        "double",
+        "degrees below the horizontal",
+        "angle of the velocity at landing, below the horizontal",
+    ),
+    # The refined optimum (optima shards, maxima, fits).
+    Column("theta_max_deg", "double", "degrees", _AT_OPTIMUM),
+    Column("theta_max_rad", "double", "rad", _AT_OPTIMUM),
+    Column(
+        "theta_max_uncertainty_deg",
+        "double",
+        "degrees (angles this close to theta_max_deg are not resolved)",
+        _UNRESOLVED,
+    ),
+    Column("arc_length_max", "double", "m", "arc length at theta_max_deg"),
+    Column("range_theta_max_deg", "double", "degrees", "launch angle that maximises the range"),
+    Column(
+        "range_theta_max_uncertainty_deg",
+        "double",
+        "degrees",
+        "range-maximising angles closer than this are not resolved by double precision",
+    ),
+    Column("range_max", "double", "m", "the largest range, at range_theta_max_deg"),
+    # The grid maximum (maxima): the paper's method.
+    Column(
+        "grid_theta_max_deg",
+        "double",
+        "degrees",
+        "the swept angle with the largest arc length (the paper's method)",
+    ),
+    Column("grid_arc_length_max", "double", "m", "arc length at grid_theta_max_deg"),
+    # The polynomial fits (fits; coef_<k> and fit_d<d>_theta_max_deg: :func:`column`).
+    Column("degree", "int64", "-", "degree of the fitted polynomial"),
+    Column(
+        "rms_residual", "double", "m", "root-mean-square residual of the fit over the swept angles"
+    ),
+    Column("r_squared", "double", "-", "coefficient of determination of the fit"),
+    Column("fit_theta_max_deg", "double", "degrees", "angle of the fitted polynomial's maximum"),
+    Column("fit_arc_length_max", "double", "m", "fitted polynomial's maximum arc length"),
+    Column(
+        "fit_theta_max_error_deg",
+        "double",
+        "degrees",
+        "fitted maximum's angle minus theta_max_deg",
+    ),
+)
+
+_COEF = re.compile(r"coef_(\d+)")
+_FIT_MAX = re.compile(r"fit_d(.*)_theta_max_deg")
+
+
+def column(name: str) -> Column | None:
+    """The entry of ``name``: :data:`COLUMNS`, or a numbered one (``coef_3``, ``fit_d3_...``)."""
+    if name in COLUMNS:
+        return COLUMNS[name]
+    if match := _COEF.fullmatch(name):
+        k = int(match[1])
+        return Column(
+            name,
+            "double",
+            "m" if k == 0 else f"m/rad^{k}",
+            f"coefficient of theta^{k} (theta in rad) in the fit a + b theta + ...",
+        )
+    if match := _FIT_MAX.fullmatch(name):
+        return Column(
+            name,
+            "double",
+            "degrees",
+            f"maximising angle of the degree-{match[1]} polynomial fit",
+        )
+    return None
+
+
+#: Parameter columns of every shard row, before the quantities (all float64; ``model`` is the
+#: Hive partition ``model=<m>``).
+PARAMETER_COLUMNS = ("n", "v0", "p", "g", "beta")
+
+#: Columns of :func:`arcmax.sweep`, in order: the angle, then the flight there.
+SWEEP_COLUMNS = (
+    "theta_rad",
+    "theta_deg",
+    "arc_length",
+    "flight_time",
+    "range",
+    "max_height",
+    "impact_speed",
+    "impact_angle_deg",
+)
+
+#: Columns of the range optimum, in the optimum tables when it is computed.
+_RANGE_OPTIMUM_COLUMNS = (
+    ("range_theta_max_deg", "range_theta_max_uncertainty_deg", "range_max")
+    if "range" in OPTIMUM_OBJECTIVES
+    else ()
+)
+
+#: Columns of a sweep shard: the parameters, then :data:`SWEEP_COLUMNS`.
+SWEEP_SHARD_COLUMNS = (*PARAMETER_COLUMNS, *SWEEP_COLUMNS)
+
+#: Columns of an optima shard: the parameters, then the refined arc-length optimum and the
+#: flight there (the keys of :func:`arcmax.optimum`), then the range optimum when available.
+OPTIMA_SHARD_COLUMNS = (
+    *PARAMETER_COLUMNS,
+    "theta_max_deg",
+    "theta_max_rad",
+    "theta_max_uncertainty_deg",
+    "arc_length_max",
+    "flight_time",
+    "range",
+    "max_height",
+    "impact_speed",
+    "impact_angle_deg",
+    *_RANGE_OPTIMUM_COLUMNS,
+)
+
+#: Columns of ``maxima.parquet`` / ``maxima.csv`` before the ``fit_d<d>_theta_max_deg`` ones.
+MAXIMA_COLUMNS = (
+    "model",
+    "n",
+    "v0",
+    "g",
+    "p",
+    "beta",
+    "theta_max_deg",
+    "theta_max_uncertainty_deg",
+    "arc_length_max",
+    "flight_time",
+    "range",
+    "max_height",
+    *_RANGE_OPTIMUM_COLUMNS,
+    "grid_theta_max_deg",
+    "grid_arc_length_max",
+)
+
+
+def maxima_columns(degrees: list[int] | tuple[int, ...]) -> list[str]:
+    """All columns of ``maxima``: :data:`MAXIMA_COLUMNS`, then one fit maximum per degree."""
+    return [*MAXIMA_COLUMNS, *(f"fit_d{d}_theta_max_deg" for d in degrees)]
+
+
+def fit_columns(degrees: list[int] | tuple[int, ...]) -> list[str]:
+    """All columns of ``fits`` for the fitted ``degrees``, in the files' order."""
+    return [
+        "model",
+        "n",
+        "v0",
+        "g",
+        "p",
+        "beta",
+        "degree",
+        *(f"coef_{k}" for k in range(max(degrees) + 1)),
+        "rms_residual",
+        "r_squared",
+        "fit_theta_max_deg",
+        "fit_arc_length_max",
+        "theta_max_deg",
+        "fit_theta_max_error_deg",
+    ]
+
+
+#: Unit of every column of :data:`COLUMNS`, by name.
+UNITS = {name: c.unit for name, c in COLUMNS.items()}
+
+
+#: Every column of the Findings tables (``findings/*.csv``): summary numbers of the science
+#: notes, each with its unit and meaning.
+FINDINGS: dict[str, Column] = _table(
+    Column("p", "double", "-", "velocity exponent of the drag F/m = -n |v|^(p-1) v"),
+    Column("beta", "double", "-", "drag number n v0^p / g"),
+    Column("model", "string", "-", "drag model"),
+    Column("theta0_deg", "double", "degrees", "vacuum optimum theta0"),
+    Column(
+        "c1_deg",
+        "double",
+        "degrees",
+        "weak-drag slope c1 of theta* = theta0 + c1 beta + c2 beta^2, perturbative",
+    ),
+    Column(
+        "c1_fd_deg",
+        "double",
+        "degrees",
+        "c1 from Richardson-extrapolated differences of the engine's theta*",
+    ),
+    Column("c1_fd_error_deg", "double", "degrees", "error bound of c1_fd_deg"),
+    Column(
+        "c2_deg",
+        "double",
+        "degrees",
+        "weak-drag curvature c2, from the engine by Richardson extrapolation",
+    ),
+    Column("c2_error_deg", "double", "degrees", "error bound of c2_deg"),
+    Column("p_c", "double", "-", "critical exponent: c1 changes sign there"),
+    Column("c1_at_p_c_deg", "double", "degrees", "c1 at p_c (zero to the root's precision)"),
+    Column("beta_min", "double", "-", "smallest drag number of the strong-drag fit"),
+    Column("beta_max", "double", "-", "largest drag number of the strong-drag fit"),
+    Column("regime", "string", "-", "the strong-drag law fitted"),
+    Column("gamma_theory", "double", "-", "the law's exponent gamma from the asymptotic argument"),
+    Column("a", "double", "-", "coefficient a of ln(delta*) = b - a beta^gamma"),
+    Column("a_err", "double", "-", "uncertainty of a"),
+    Column(
+        "b",
+        "double",
+        "-",
+        "constant b of ln(delta*) = b - a beta^gamma, or of delta* = e^b beta^-k",
+    ),
+    Column("b_err", "double", "-", "uncertainty of b"),
+    Column("gamma", "double", "-", "fitted exponent gamma"),
+    Column("gamma_err", "double", "-", "uncertainty of gamma"),
+    Column(
+        "last_resolved_beta",
+        "double",
+        "-",
+        "largest beta at which the engine still resolves 90 - theta*",
+    ),
+    Column("k", "double", "-", "exponent k of delta* = e^b beta^-k (p = 2)"),
+    Column("k_err", "double", "-", "uncertainty of k"),
+    Column("theta_inf_deg", "double", "degrees", "limit of theta* as beta -> infinity (p > 2)"),
+    Column("theta_inf_deg_err", "double", "degrees", "uncertainty of theta_inf_deg"),
+    Column("A", "double", "degrees", "amplitude A of theta* = theta_inf - A beta^-gamma"),
+    Column("A_err", "double", "degrees", "uncertainty of A"),
+    Column(
+        "theta_inf_fixed_deg",
+        "double",
+        "degrees",
+        "theta_inf with gamma fixed at its theoretical value",
+    ),
+    Column("theta_inf_fixed_deg_err", "double", "degrees", "uncertainty of theta_inf_fixed_deg"),
+    Column("case", "string", "-", "model and drag number of the fit-convergence case"),
+    Column("basis", "string", "-", "polynomial basis of the fit"),
+    Column("degree", "int64", "-", "polynomial degree"),
+    Column("theta_fit_deg", "double", "degrees", "maximising angle of the fitted polynomial"),
+    Column("theta_exact_deg", "double", "degrees", "the engine's refined optimum"),
+    Column("error_deg", "double", "degrees", "absolute error of the angle"),
+    Column(
+        "degree_for_0.1_deg",
+        "int64",
+        "-",
+        "lowest degree whose fit maximum is within 0.1 degrees",
+    ),
+    Column(
+        "degree_for_0.01_deg",
+        "int64",
+        "-",
+        "lowest degree whose fit maximum is within 0.01 degrees",
+    ),
+    Column(
+        "degree_for_0.001_deg",
+        "int64",
+        "-",
+        "lowest degree whose fit maximum is within 0.001 degrees",
+    ),
+    Column("theta_max_deg", "double", "degrees", "the engine's refined arc-length optimum"),
+    Column("approx_deg", "double", "degrees", "approx_theta_max(p, beta)"),
+    Column("arc", "double", "degrees", "arc-length optimum theta*_arc"),
+    Column("range", "double", "degrees", "range optimum theta*_range"),
+)
+
+#: :data:`FINDINGS` as ``name -> (unit, description)``, the shape of
+#: ``arcmax.science.findings.FINDINGS_COLUMNS``.
+FINDINGS_UNITS_AND_DESCRIPTIONS = {name: (c.unit, c.description) for name, c in FINDINGS.items()}
+
+
+def describe(table: str, name: str) -> tuple[str | None, str]:
+    """Unit and description of column ``name`` of a table kind (``sweeps``, ``maxima``, ...).
+
+    ``table`` is the first part of the file's path without suffix: ``sweeps``, ``optima``,
+    ``maxima``, ``fits`` or ``findings``.  The unit is None for a column the table does not
+    know (the tests refuse it), with the description ``undocumented column``.
+    """
+    entry = FINDINGS.get(name) if table == "findings" else column(name)
+    if entry is None:
+        return None, "undocumented column"
+    return entry.unit, entry.meaning(table)

@@ -1,0 +1,158 @@
+"""Whether a study's files agree with its config: for the archive build and ``arcmax verify``."""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from arcmax.study import angles_digest, canonical_number, make_point, point_key
+
+
+class StudyConsistency:
+    """Check that a study's files agree with its config: the archive build and ``verify``.
+
+    Feed it the resolved config (:meth:`set_config`, or ``config.yaml`` through :meth:`add`)
+    and each shard file and ``maxima.parquet`` (:meth:`add`, by path relative to the study
+    folder, with the file's path or bytes); :meth:`problems` then lists every disagreement,
+    one line naming the file: a shard whose ``g``, angle grid, model or arcmax version is not
+    the config's, points that no shard or several hold, points of no grid point, maxima rows
+    on another ``g``.  Only file footers and five maxima columns are read: bounded memory.
+    """
+
+    def __init__(self, config: Mapping[str, Any] | None = None, version: str | None = None):
+        self.config: Mapping[str, Any] | None = None
+        self.version = version
+        self.metas: dict[str, dict[str, str]] = {}
+        self.maxima: dict[str, list[Any]] | None = None
+        self.read_errors: list[str] = []
+        if config is not None:
+            self.set_config(config)
+
+    def set_config(self, config: Mapping[str, Any]) -> None:
+        """The resolved config (:func:`arcmax.study.resolved_config`)."""
+        self.config = config
+
+    @staticmethod
+    def wants(name: str) -> bool:
+        """Whether :meth:`add` needs the file at ``name`` (relative to the study folder)."""
+        return name in ("config.yaml", "maxima.parquet") or (
+            name.startswith(("sweeps/", "optima/")) and name.endswith(".parquet")
+        )
+
+    def add(self, name: str, source: str | os.PathLike[str] | bytes) -> None:
+        """Take in one file: ``name`` relative to the study folder, ``source`` path or bytes."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        data = pa.BufferReader(source) if isinstance(source, bytes) else source
+        try:
+            if name == "config.yaml":
+                import yaml
+
+                raw = source if isinstance(source, bytes) else Path(source).read_bytes()
+                loaded = yaml.safe_load(raw)
+                if not isinstance(loaded, Mapping):
+                    raise ValueError("not a mapping")
+                self.set_config(loaded)
+            elif name == "maxima.parquet":
+                table = pq.read_table(data, columns=["model", "n", "v0", "p", "g"])
+                self.maxima = {c: table.column(c).to_pylist() for c in table.column_names}
+            else:
+                schema = pq.read_schema(data)
+                self.metas[name] = {
+                    k.decode()[len("arcmax.") :]: v.decode()
+                    for k, v in (schema.metadata or {}).items()
+                    if k.startswith(b"arcmax.")
+                }
+        except Exception as err:  # any unreadable file is a reported problem
+            self.read_errors.append(f"{name}: unreadable ({type(err).__name__}: {err})")
+
+    def problems(self) -> list[str]:
+        """Every disagreement between the files and the config, one line each."""
+        out = list(self.read_errors)
+        config = self.config
+        if config is None:
+            if not self.metas and self.maxima is None:
+                return out  # no study data: nothing to check against a config
+            return [*out, "config.yaml: missing; cannot check the data against the config"]
+        try:
+            g = canonical_number(float(config["g"]))
+            resolved = config["resolved"]
+            angles = angles_digest(float(a) for a in resolved["angles_deg"])
+            grid = {
+                point_key(make_point(pt["model"], pt["n"], pt["v0"], pt["p"]))
+                for pt in resolved["points"]
+            }
+        except (KeyError, TypeError, ValueError) as err:
+            return [*out, f"config.yaml: not a resolved arcmax config ({err})"]
+        holders: dict[str, dict[str, list[str]]] = {"sweeps": {}, "optima": {}}
+        versions = set()
+        for name, meta in sorted(self.metas.items()):
+            table = name.split("/", 1)[0]
+            model = name.split("/")[1].removeprefix("model=") if name.count("/") >= 2 else "?"
+            wrong = []
+            if meta.get("g") != g:
+                wrong.append(f"g = {meta.get('g')} but the config has g = {g}")
+            if meta.get("angles_sha256") != angles:
+                wrong.append(
+                    f"angle grid {meta.get('angles_first')}..{meta.get('angles_last')} "
+                    f"({meta.get('angles_count')} angles) is not the config's "
+                    f"{resolved['angles_deg'][0]}..{resolved['angles_deg'][-1]} "
+                    f"({len(resolved['angles_deg'])} angles)"
+                )
+            if meta.get("table") != table or meta.get("model") != model:
+                wrong.append(f"holds table {meta.get('table')!r} of model {meta.get('model')!r}")
+            if self.version is not None and meta.get("version") != self.version:
+                wrong.append(f"made by arcmax {meta.get('version')}, not {self.version}")
+            versions.add(meta.get("version"))
+            try:
+                keys = json.loads(meta.get("points", "null"))
+                if not isinstance(keys, list):
+                    raise TypeError("no point list")
+            except (ValueError, TypeError) as err:
+                wrong.append(f"no readable point list ({err})")
+                keys = []
+            for key in keys:
+                holders[table].setdefault(str(key), []).append(name)
+                if str(key) not in grid:
+                    wrong.append(f"holds {key}, which is not a point of the config's grid")
+                elif not str(key).startswith(f"{model}/"):
+                    wrong.append(f"holds {key} of another model")
+            if wrong:
+                out.append(f"{name}: " + "; ".join(dict.fromkeys(wrong)))
+        if self.version is None and len(versions) > 1:
+            out.append(
+                f"shards were made by several arcmax versions: {sorted(map(str, versions))}"
+            )
+        for table, held in holders.items():
+            missing = sorted(grid - set(held))
+            if missing:
+                out.append(
+                    f"{table}/: no shard holds {len(missing)} point(s) of the config's grid, "
+                    f"e.g. {missing[0]}"
+                )
+            twice = sorted(k for k, names in held.items() if len(names) > 1)
+            if twice:
+                out.append(
+                    f"{table}/: {twice[0]} is held by several shards: {', '.join(held[twice[0]])}"
+                )
+        if self.maxima is not None:
+            rows = self.maxima
+            keys = [
+                point_key(make_point(m, n, v0, p))
+                for m, n, v0, p in zip(
+                    rows["model"], rows["n"], rows["v0"], rows["p"], strict=True
+                )
+            ]
+            if set(keys) != grid or len(keys) != len(grid):
+                out.append(
+                    f"maxima.parquet: its {len(keys)} rows are not the config's "
+                    f"{len(grid)} grid points"
+                )
+            other_g = sorted({canonical_number(x) for x in rows["g"]} - {g})
+            if other_g:
+                out.append(f"maxima.parquet: rows with g = {other_g[0]}, the config has g = {g}")
+        return out

@@ -1,0 +1,132 @@
+"""The data card: the ``README.md`` of a study archive, its columns read from the column table."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from arcmax.data.columns import COLUMNS, MAXIMA_COLUMNS, SWEEP_COLUMNS
+
+#: Columns of ``maxima`` the card does not list yet (drift kept for a byte-identical refactor).
+_NOT_ON_CARD = (
+    "theta_max_uncertainty_deg",
+    "range_theta_max_deg",
+    "range_theta_max_uncertainty_deg",
+    "range_max",
+)
+
+
+def data_card(config: Mapping[str, Any], software: Mapping[str, str]) -> str:
+    """The ``README.md`` of a study archive: contents, columns with units, how to read them.
+
+    Parameters
+    ----------
+    config : mapping
+        The resolved config (:func:`arcmax.study.resolved_config`).
+    software : mapping
+        Package versions (:func:`arcmax.data.archive.software_versions`).
+    """
+    from arcmax.params import MODELS
+
+    name = config["study"]
+    points = config["resolved"]["points"]
+    models = [m for m in MODELS if any(pt["model"] == m for pt in points)]
+    angles = config["resolved"]["angles_deg"]
+    fit_degrees = list(config["fit"]["degrees"])
+    degrees = ", ".join(map(str, fit_degrees))
+    g = float(config["g"])
+
+    def rows(table: str, names: Sequence[str]) -> str:
+        return "\n".join(
+            f"| `{name}` | {COLUMNS[name].unit} | {COLUMNS[name].meaning(table)} |"
+            for name in names
+        )
+
+    sweep_rows = rows("sweeps", SWEEP_COLUMNS)
+    maxima_rows = rows("maxima", [c for c in MAXIMA_COLUMNS if c not in _NOT_ON_CARD])
+    fit_cols = "\n".join(
+        f"| `fit_d{d}_theta_max_deg` | degrees | maximising angle of the degree-{d} fit |"
+        for d in fit_degrees
+    )
+    versions = "\n".join(f"- {k}: {v}" for k, v in software.items())
+    return f"""# arcmax study `{name}`
+
+Launch angles that maximise the arc length of a projectile, in vacuum and in media with drag
+`F/m = -n |v|^(p-1) v`, computed by arcmax {software.get("arcmax", "")} over a grid of
+{len(points)} points (models: {", ".join(models)}; g = {g:g} m/s^2), each swept over
+{len(angles)} launch angles from {angles[0]:g} to {angles[-1]:g} degrees.
+
+## Files
+
+- `sweeps/model=<m>/shard-<k>.parquet`: the sweeps, one row per (grid point, angle), in
+  shard files Hive-partitioned by model; each model's points are hashed into a power of two
+  of shards.  Rows are sorted by (n, v0, p, theta); `n`, `v0`, `p`, `g` and `beta` are float
+  columns (vacuum has `n = 0`, `p = 0`).  The schema metadata (`arcmax.*` keys) records the
+  arcmax version, the model, the shard's points, `g`, the angle grid, the engine's method
+  and its stated relative accuracy.
+- `optima/model=<m>/shard-<k>.parquet`: the engine's refined optimum of each point, one row
+  per point, same shards.
+- `fits/fits.parquet`, `fits/fits.csv`: polynomial fits (degrees {degrees}) of arc length
+  against angle in radians, one row per (grid point, degree).
+- `maxima.parquet`, `maxima.csv`: one row per grid point.
+- `figures/*.png`, `figures/*.pdf`: the paper's Figures 2-9 and theta* against beta.
+- `config.yaml`: the resolved config (defaults filled in, grid and angles expanded).
+- `software.json`, `uv.lock`: the software that made the results.
+- `manifest.json`: SHA-256 and size of every other file.  Check with `arcmax verify
+  {name}.tar.gz`.
+
+## Columns of the sweeps (the partition column `model`, then `n, v0, p, g, beta` as in `maxima`)
+
+| column | unit | meaning |
+|---|---|---|
+{sweep_rows}
+
+## Columns of `maxima`
+
+| column | unit | meaning |
+|---|---|---|
+{maxima_rows}
+{fit_cols}
+
+## Columns of `fits`
+
+`model, n, v0, g, p, beta` as above; `degree`; `coef_0` ... `coef_k`, the coefficients of
+`a + b theta + c theta^2 + ...` (`coef_k` multiplies `theta^k`, theta in rad, arc length in m;
+empty above the row's degree); `rms_residual` (m); `r_squared`; `fit_theta_max_deg` and
+`fit_arc_length_max` (m), the fit's maximum inside the swept range; `theta_max_deg`, the
+refined optimum; `fit_theta_max_error_deg`, fit minus refined (degrees).
+
+## Reading the data
+
+Every reader gets one table with `model` (from the folder) and float columns.
+
+```python
+import pandas as pd
+sweeps = pd.read_parquet("sweeps")                 # the whole study, typed columns
+linear = pd.read_parquet("sweeps", filters=[("model", "==", "linear"), ("n", "<", 1.0)])
+maxima = pd.read_csv("maxima.csv")                 # or pd.read_parquet("maxima.parquet")
+
+import pyarrow.dataset as ds
+table = ds.dataset("sweeps", format="parquet", partitioning="hive").to_table(
+    filter=ds.field("v0") == 1.0)
+```
+
+```sql
+-- DuckDB
+SELECT model, n, v0, p, max(arc_length) AS arc_length_max
+FROM read_parquet('sweeps/*/*.parquet', hive_partitioning = true)
+WHERE n BETWEEN 0.1 AND 10
+GROUP BY ALL ORDER BY ALL;
+```
+
+## Restoring into a clone without recomputing
+
+From the repository root: `tar -xzf {name}.tar.gz -C results/` puts these files back in
+`results/{name}/` (all with one fixed modification time), then
+`uv run snakemake --cores 2 --touch` marks them up to date; a later `uv run snakemake --cores 2`
+has nothing to do.
+
+## Software
+
+{versions}
+"""

@@ -5,14 +5,13 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from arcmax.data.columns import COLUMNS, MAXIMA_COLUMNS, SWEEP_COLUMNS
-
-#: Columns of ``maxima`` the card does not list yet (drift kept for a byte-identical refactor).
-_NOT_ON_CARD = (
-    "theta_max_uncertainty_deg",
-    "range_theta_max_deg",
-    "range_theta_max_uncertainty_deg",
-    "range_max",
+from arcmax.data.columns import (
+    OPTIMA_SHARD_COLUMNS,
+    PARAMETER_COLUMNS,
+    SWEEP_COLUMNS,
+    column,
+    fit_columns,
+    maxima_columns,
 )
 
 
@@ -36,18 +35,22 @@ def data_card(config: Mapping[str, Any], software: Mapping[str, str]) -> str:
     degrees = ", ".join(map(str, fit_degrees))
     g = float(config["g"])
 
-    def rows(table: str, names: Sequence[str]) -> str:
-        return "\n".join(
-            f"| `{name}` | {COLUMNS[name].unit} | {COLUMNS[name].meaning(table)} |"
-            for name in names
-        )
+    def rows(table: str, names: Sequence[str], skip: Sequence[str] = ()) -> str:
+        """The card's table of ``names`` (but ``skip``), from the column table."""
+        lines = ["| column | unit | meaning |", "|---|---|---|"]
+        for name in names:
+            entry = column(name)
+            if entry is None:
+                raise KeyError(f"column {name!r} is not in arcmax.data.columns")
+            if name not in skip:
+                lines.append(f"| `{name}` | {entry.unit} | {entry.meaning(table)} |")
+        return "\n".join(lines)
 
+    parameters = ("model", *PARAMETER_COLUMNS)
     sweep_rows = rows("sweeps", SWEEP_COLUMNS)
-    maxima_rows = rows("maxima", [c for c in MAXIMA_COLUMNS if c not in _NOT_ON_CARD])
-    fit_cols = "\n".join(
-        f"| `fit_d{d}_theta_max_deg` | degrees | maximising angle of the degree-{d} fit |"
-        for d in fit_degrees
-    )
+    optima_rows = rows("optima", OPTIMA_SHARD_COLUMNS, skip=parameters)
+    maxima_rows = rows("maxima", maxima_columns(fit_degrees))
+    fit_rows = rows("fits", fit_columns(fit_degrees), skip=parameters)
     versions = "\n".join(f"- {k}: {v}" for k, v in software.items())
     return f"""# arcmax study `{name}`
 
@@ -77,24 +80,21 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
 
 ## Columns of the sweeps (the partition column `model`, then `n, v0, p, g, beta` as in `maxima`)
 
-| column | unit | meaning |
-|---|---|---|
 {sweep_rows}
+
+## Columns of the optima (`model`, then `n, v0, p, g, beta` as in `maxima`)
+
+{optima_rows}
 
 ## Columns of `maxima`
 
-| column | unit | meaning |
-|---|---|---|
 {maxima_rows}
-{fit_cols}
 
-## Columns of `fits`
+## Columns of `fits` (`model, n, v0, g, p, beta` as in `maxima`)
 
-`model, n, v0, g, p, beta` as above; `degree`; `coef_0` ... `coef_k`, the coefficients of
-`a + b theta + c theta^2 + ...` (`coef_k` multiplies `theta^k`, theta in rad, arc length in m;
-empty above the row's degree); `rms_residual` (m); `r_squared`; `fit_theta_max_deg` and
-`fit_arc_length_max` (m), the fit's maximum inside the swept range; `theta_max_deg`, the
-refined optimum; `fit_theta_max_error_deg`, fit minus refined (degrees).
+One row per (grid point, degree); `coef_k` is empty above the row's degree.
+
+{fit_rows}
 
 ## Reading the data
 

@@ -1,0 +1,80 @@
+"""The column table (arcmax.data.columns) against what the files hold and what documents them.
+
+Strength 1 (exact): every column the pipeline writes has one entry, with the file's dtype, and
+the data card and the RO-Crate describe every column from that entry.
+"""
+
+import pyarrow as pa
+import pytest
+
+import arcmax.api
+from arcmax.data import columns
+from arcmax.data.compute import compute_shard
+from arcmax.data.crate import column_description
+from arcmax.data.datacard import data_card
+from arcmax.data.tables import fit_table, maxima_table
+from arcmax.study import make_point
+
+DEGREES = [2, 3]
+ANGLES = [10.0, 30.0, 45.0, 60.0, 80.0]
+
+
+@pytest.fixture(scope="module")
+def tables() -> dict[str, pa.Schema]:
+    points = [make_point("linear", 1.0, 1.0, None), make_point("linear", 0.5, 2.0, None)]
+    sweep, optima = compute_shard("linear", "0000", points, 1.0, ANGLES)
+    count, nang = len(points), len(ANGLES)
+    arrays = {
+        name: sweep.column(name).to_numpy().reshape(count, nang) for name in sweep.schema.names
+    }
+    best = {name: optima.column(name).to_numpy() for name in optima.schema.names}
+    shards = [(points, arrays, best)]
+    return {
+        "sweeps": sweep.schema,
+        "optima": optima.schema,
+        "maxima": pa.Schema.from_pandas(maxima_table(iter(shards), DEGREES), preserve_index=False),
+        "fits": pa.Schema.from_pandas(fit_table(shards, DEGREES), preserve_index=False),
+    }
+
+
+def test_every_written_column_is_in_the_table_with_its_dtype(tables) -> None:
+    wanted = {
+        "sweeps": list(columns.SWEEP_SHARD_COLUMNS),
+        "optima": list(columns.OPTIMA_SHARD_COLUMNS),
+        "maxima": columns.maxima_columns(DEGREES),
+        "fits": columns.fit_columns(DEGREES),
+    }
+    for table, schema in tables.items():
+        assert schema.names == wanted[table], table
+        for field in schema:
+            entry = columns.column(field.name)
+            assert entry is not None, (table, field.name)
+            text = pa.types.is_string(field.type) or pa.types.is_large_string(field.type)
+            dtype = "string" if text else str(field.type)
+            assert dtype == entry.dtype, (table, field.name, field.type)
+
+
+def test_the_data_card_and_the_crate_describe_every_column(tables) -> None:
+    config = {
+        "study": "s",
+        "resolved": {"points": [{"model": "linear"}], "angles_deg": ANGLES},
+        "fit": {"degrees": DEGREES},
+        "g": 1.0,
+    }
+    card = data_card(config, {"arcmax": "0"})
+    for table, schema in tables.items():
+        for name in schema.names:
+            entry = columns.column(name)
+            assert f"| `{name}` | {entry.unit} | {entry.meaning(table)} |" in card or (
+                name in ("model", *columns.PARAMETER_COLUMNS) and table != "maxima"
+            ), (table, name)
+            assert column_description(table, name) == (entry.unit, entry.meaning(table))
+    assert column_description("maxima", "no_such_column") == (None, "undocumented column")
+
+
+def test_copies_elsewhere_agree_with_the_table() -> None:
+    """Until they are derived from it: the API's sweep columns and the Findings' columns."""
+    from arcmax.science.findings import FINDINGS_COLUMNS
+
+    assert arcmax.api.SWEEP_COLUMNS == columns.SWEEP_COLUMNS
+    assert FINDINGS_COLUMNS == columns.FINDINGS_UNITS_AND_DESCRIPTIONS

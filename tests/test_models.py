@@ -104,8 +104,9 @@ def test_every_model_of_the_table_meets_the_stated_accuracy(model: str, p: float
     reference (:mod:`arcmax.reference`) to 1e-9 relative, the engine's stated 1e-10 plus the
     reference's own error.
     """
+    from dop853_reference import reference_sweep
+
     from arcmax import sweep
-    from arcmax.reference import reference_sweep
 
     theta = np.radians([5.0, 30.0, 60.0, 85.0])
     drag = models.MODEL_TABLE[model].has_drag

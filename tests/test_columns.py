@@ -73,8 +73,5 @@ def test_the_data_card_and_the_crate_describe_every_column(tables) -> None:
 
 
 def test_copies_elsewhere_agree_with_the_table() -> None:
-    """Until they are derived from it: the API's sweep columns and the Findings' columns."""
-    from arcmax.science.findings import FINDINGS_COLUMNS
-
+    """Until it is derived from it: the API's sweep columns."""
     assert arcmax.api.SWEEP_COLUMNS == columns.SWEEP_COLUMNS
-    assert FINDINGS_COLUMNS == columns.FINDINGS_UNITS_AND_DESCRIPTIONS

@@ -288,13 +288,12 @@ def test_sweep_job_starts_lean() -> None:
     assert imported <= {
         "sys",
         "time",
-        "arcmax.io",
+        "arcmax.job",
         "arcmax.data.compute",
-        "arcmax.datasets",
         "arcmax.study",
     }, imported
     code = (
-        "import sys, arcmax.io, arcmax.data.compute, arcmax.study\n"
+        "import sys, arcmax.job, arcmax.data.compute, arcmax.study\n"
         "from arcmax.study import make_point\n"
         "from arcmax.data.compute import compute_shard\n"
         "pt = make_point('linear', 1.0, 1.0, None)\n"

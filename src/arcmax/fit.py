@@ -262,13 +262,3 @@ def _rows_polyval(coef: np.ndarray, x: np.ndarray) -> np.ndarray:
     for j in range(coef.shape[1] - 1, -1, -1):
         out = out * x + coef[:, j : j + 1]
     return out
-
-
-def __getattr__(name: str):
-    # The fits table moved to arcmax.data.tables; workflow/scripts/fit_polynomials.py still
-    # imports it from here.
-    if name in ("fit_rows", "fit_table"):
-        from arcmax.data import tables
-
-        return getattr(tables, name)
-    raise AttributeError(f"module 'arcmax.fit' has no attribute {name!r}")

@@ -54,7 +54,7 @@ def _refuse_touch_over_other_data():
     from pathlib import Path
 
     from arcmax import __version__
-    from arcmax.datasets import StudyConsistency
+    from arcmax.data.consistency import StudyConsistency
 
     root = Path(f"results/{STUDY.name}")
     if not root.is_dir():
@@ -87,7 +87,7 @@ MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 #: benchmarks/pipeline.json (a loaded 2-core machine); 0.06 leaves room.  Memory: a
 #: 500-point shard peaked at 110-135 MB (benchmark max_rss): the interpreter with numpy and
 #: pyarrow, plus the shard's tables and the engine's work arrays (bounded by
-#: arcmax.datasets.PAIRS_PER_CALL), ~1 kB a point-angle with a margin.
+#: arcmax.data.compute.PAIRS_PER_CALL), ~1 kB a point-angle with a margin.
 SECONDS_PER_POINT_ANGLE = 0.06 / 180
 MB_PER_POINT_ANGLE = 0.001
 

@@ -18,7 +18,7 @@ def _remove_stale():
     """Delete the files of the study folder that the current grid does not produce."""
     from pathlib import Path
 
-    from arcmax.datasets import remove_stale_outputs
+    from arcmax.data.stale import remove_stale_outputs
 
     removed = remove_stale_outputs(RESULTS, current_outputs())
     log = Path(f"logs/{STUDY.name}/stale_outputs.log")

@@ -9,7 +9,7 @@ def main(smk) -> None:
 
     start_job(smk)
 
-    from arcmax.archive import build_study_archive
+    from arcmax.data.archive import build_study_archive
 
     # Every named input but the lock file and the workflow's source is a result file
     # (get_archive_inputs in common.smk: sweeps, optima, fits, maxima, figures, ...).

@@ -7,7 +7,8 @@ def main(smk) -> None:
 
     start_job(smk)
 
-    from arcmax.datasets import iter_shards, maxima_table
+    from arcmax.data.shards import iter_shards
+    from arcmax.data.tables import maxima_table
     from arcmax.io import write_table
 
     shards = iter_shards(

@@ -7,8 +7,8 @@ def main(smk) -> None:
 
     start_job(smk)
 
-    from arcmax.datasets import iter_shards
-    from arcmax.fit import fit_table
+    from arcmax.data.shards import iter_shards
+    from arcmax.data.tables import fit_table
     from arcmax.io import write_table
 
     shards = iter_shards(

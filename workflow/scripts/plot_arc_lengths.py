@@ -7,7 +7,7 @@ def main(smk) -> None:
 
     start_job(smk)
 
-    from arcmax.datasets import read_points
+    from arcmax.data.shards import read_points
     from arcmax.plots import arc_length_figures, save_all
     from arcmax.study import make_point
 

@@ -12,7 +12,7 @@ def main(smk) -> None:
 
     start_job(smk)
 
-    from arcmax.datasets import write_shard
+    from arcmax.data.compute import write_shard
     from arcmax.study import make_point
 
     model, shard = smk.wildcards.model, smk.wildcards.shard

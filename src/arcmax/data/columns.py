@@ -348,10 +348,6 @@ FINDINGS: dict[str, Column] = _table(
     Column("range", "double", "degrees", "range optimum theta*_range"),
 )
 
-#: :data:`FINDINGS` as ``name -> (unit, description)``, the shape of
-#: ``arcmax.science.findings.FINDINGS_COLUMNS``.
-FINDINGS_UNITS_AND_DESCRIPTIONS = {name: (c.unit, c.description) for name, c in FINDINGS.items()}
-
 
 def describe(table: str, name: str) -> tuple[str | None, str]:
     """Unit and description of column ``name`` of a table kind (``sweeps``, ``maxima``, ...).

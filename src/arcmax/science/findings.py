@@ -15,9 +15,11 @@
 - figures ``weak_drag_c1.png``, ``asymptotics.png``, ``convergence.png``.
 
 Everything is computed here, from the engine and the study's ``maxima`` table; nothing is
-typed in.  A study without a (p, beta) map, or without range optima, gets a line saying what
-cannot be computed and why.  Cost: about 30-60 s on one core (dominated by the strong-drag
-fits), independent of the study's size.
+typed in.  The tables' columns (unit, meaning) are described in
+:data:`arcmax.data.columns.FINDINGS`.  A study without a (p, beta) map, or without range
+optima, gets a line saying what cannot be computed and why.  Cost: a few seconds on one core
+(the engine's optima of the weak- and strong-drag tables, batched over every exponent, and
+three figures), independent of the study's size.
 """
 
 from __future__ import annotations
@@ -67,58 +69,6 @@ def _write_csv(rows: list[dict], path: Path, columns: list[str] | None = None) -
 
     frame = pd.DataFrame(rows, columns=columns) if columns else pd.DataFrame(rows)
     write_text(frame.to_csv(index=False, float_format="%.12g"), path)
-
-
-#: Unit and meaning of every column of the Findings tables (the archive's crate and data card
-#: describe them from here).
-FINDINGS_COLUMNS: dict[str, tuple[str, str]] = {
-    "p": ("-", "velocity exponent of the drag F/m = -n |v|^(p-1) v"),
-    "beta": ("-", "drag number n v0^p / g"),
-    "model": ("-", "drag model"),
-    "theta0_deg": ("degrees", "vacuum optimum theta0"),
-    "c1_deg": (
-        "degrees",
-        "weak-drag slope c1 of theta* = theta0 + c1 beta + c2 beta^2, perturbative",
-    ),
-    "c1_fd_deg": ("degrees", "c1 from Richardson-extrapolated differences of the engine's theta*"),
-    "c1_fd_error_deg": ("degrees", "error bound of c1_fd_deg"),
-    "c2_deg": ("degrees", "weak-drag curvature c2, from the engine by Richardson extrapolation"),
-    "c2_error_deg": ("degrees", "error bound of c2_deg"),
-    "p_c": ("-", "critical exponent: c1 changes sign there"),
-    "c1_at_p_c_deg": ("degrees", "c1 at p_c (zero to the root's precision)"),
-    "beta_min": ("-", "smallest drag number of the strong-drag fit"),
-    "beta_max": ("-", "largest drag number of the strong-drag fit"),
-    "regime": ("-", "the strong-drag law fitted"),
-    "gamma_theory": ("-", "the law's exponent gamma from the asymptotic argument"),
-    "a": ("-", "coefficient a of ln(delta*) = b - a beta^gamma"),
-    "a_err": ("-", "uncertainty of a"),
-    "b": ("-", "constant b of ln(delta*) = b - a beta^gamma, or of delta* = e^b beta^-k"),
-    "b_err": ("-", "uncertainty of b"),
-    "gamma": ("-", "fitted exponent gamma"),
-    "gamma_err": ("-", "uncertainty of gamma"),
-    "last_resolved_beta": ("-", "largest beta at which the engine still resolves 90 - theta*"),
-    "k": ("-", "exponent k of delta* = e^b beta^-k (p = 2)"),
-    "k_err": ("-", "uncertainty of k"),
-    "theta_inf_deg": ("degrees", "limit of theta* as beta -> infinity (p > 2)"),
-    "theta_inf_deg_err": ("degrees", "uncertainty of theta_inf_deg"),
-    "A": ("degrees", "amplitude A of theta* = theta_inf - A beta^-gamma"),
-    "A_err": ("degrees", "uncertainty of A"),
-    "theta_inf_fixed_deg": ("degrees", "theta_inf with gamma fixed at its theoretical value"),
-    "theta_inf_fixed_deg_err": ("degrees", "uncertainty of theta_inf_fixed_deg"),
-    "case": ("-", "model and drag number of the fit-convergence case"),
-    "basis": ("-", "polynomial basis of the fit"),
-    "degree": ("-", "polynomial degree"),
-    "theta_fit_deg": ("degrees", "maximising angle of the fitted polynomial"),
-    "theta_exact_deg": ("degrees", "the engine's refined optimum"),
-    "error_deg": ("degrees", "absolute error of the angle"),
-    "degree_for_0.1_deg": ("-", "lowest degree whose fit maximum is within 0.1 degrees"),
-    "degree_for_0.01_deg": ("-", "lowest degree whose fit maximum is within 0.01 degrees"),
-    "degree_for_0.001_deg": ("-", "lowest degree whose fit maximum is within 0.001 degrees"),
-    "theta_max_deg": ("degrees", "the engine's refined arc-length optimum"),
-    "approx_deg": ("degrees", "approx_theta_max(p, beta)"),
-    "arc": ("degrees", "arc-length optimum theta*_arc"),
-    "range": ("degrees", "range optimum theta*_range"),
-}
 
 
 def _save_png(fig, path: Path) -> None:

@@ -186,7 +186,7 @@ class Study:
 
         ``{"model", "shard", "points": count, "points_sha256": points_digest}``; with
         :attr:`g` and :attr:`angles_sha256` this is what study-wide jobs check every shard's
-        metadata against (``arcmax.datasets.check_shard``).
+        metadata against (``arcmax.data.shards``).
         """
         return {
             self.sweep_path(key): {

@@ -16,6 +16,8 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+from arcmax.models import MODEL_PATTERN
+
 
 @dataclass(frozen=True)
 class FigureDef:
@@ -49,7 +51,9 @@ class FigureDef:
         return re.fullmatch(self.pattern, stem)
 
 
-_POWER = r"(?P<medium>power_p[0-9][0-9.e+-]*)"
+#: A medium's label in a file stem: a model of the models table, and for a model with a free
+#: exponent its ``p`` (``linear``, ``power_p1.5``).
+_MEDIUM = r"(?P<medium>(?:" + MODEL_PATTERN + r")(?:_p[0-9][0-9.e+-]*)?)"
 
 #: The figures, in report order.
 FIGURES: tuple[FigureDef, ...] = (
@@ -76,7 +80,7 @@ FIGURES: tuple[FigureDef, ...] = (
     ),
     FigureDef(
         "trajectories_power",
-        r"trajectories_" + _POWER,
+        r"trajectories_" + _MEDIUM,
         "",
         "trajectories against vacuum, {medium}",
         "As the paper's Figures 2 and 3, for power-law drag ``F/m = -n |v|^(p-1) v`` (the "
@@ -117,7 +121,7 @@ FIGURES: tuple[FigureDef, ...] = (
     ),
     FigureDef(
         "arc_length_power",
-        r"arc_length_" + _POWER,
+        r"arc_length_" + _MEDIUM,
         "",
         "arc length against launch angle, {medium}",
         "As the paper's Figure 5, for power-law drag (the exponent is in the title): arc "
@@ -214,6 +218,20 @@ def medium_title(label: str) -> str:
     if label.startswith("power_p"):
         return f"power-law drag, p = {label[len('power_p') :]}"
     return "vacuum" if label == "vacuum" else f"{label} drag"
+
+
+def medium_figure_stem(kind: str, medium: str) -> str:
+    """The file stem of a single-medium figure: ``kind`` is ``"trajectories"`` or
+    ``"arc_length"``, ``medium`` a medium label (``linear``, ``power_p1.5``).
+
+    The media the paper drew have its figure numbers, read from :data:`FIGURES`
+    (``fig2_trajectories_linear``, ``fig6_arc_length_quadratic``); every other medium gets
+    ``<kind>_<medium>``.
+    """
+    for fig in FIGURES:
+        if fig.number and fig.matches(stem := f"{fig.key}_{kind}_{medium}"):
+            return stem
+    return f"{kind}_{medium}"
 
 
 def figure_def(stem: str) -> FigureDef:

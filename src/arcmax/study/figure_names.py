@@ -5,20 +5,22 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+from arcmax.figures import medium_figure_stem
+
 if TYPE_CHECKING:  # pragma: no cover
     from arcmax.study.grid import GridPoint
 
 
 def trajectory_figure_stem(point: GridPoint) -> str:
-    """``fig2_trajectories_linear``, ``fig3_trajectories_quadratic`` or ``trajectories_<m>``."""
-    number = {"linear": "fig2_", "quadratic": "fig3_"}.get(point.model, "")
-    return f"{number}trajectories_{point.medium_label}"
+    """``fig2_trajectories_linear``, ``fig3_trajectories_quadratic`` or ``trajectories_<m>``
+    (:func:`arcmax.figures.medium_figure_stem`)."""
+    return medium_figure_stem("trajectories", point.medium_label)
 
 
 def arc_length_figure_stem(point: GridPoint) -> str:
-    """``fig5_arc_length_linear``, ``fig6_arc_length_quadratic`` or ``arc_length_<m>``."""
-    number = {"linear": "fig5_", "quadratic": "fig6_"}.get(point.model, "")
-    return f"{number}arc_length_{point.medium_label}"
+    """``fig5_arc_length_linear``, ``fig6_arc_length_quadratic`` or ``arc_length_<m>``
+    (:func:`arcmax.figures.medium_figure_stem`)."""
+    return medium_figure_stem("arc_length", point.medium_label)
 
 
 def medium_figures(point: GridPoint) -> list[str]:

@@ -75,3 +75,25 @@ def test_the_data_card_and_the_crate_describe_every_column(tables) -> None:
 def test_copies_elsewhere_agree_with_the_table() -> None:
     """Until it is derived from it: the API's sweep columns."""
     assert arcmax.api.SWEEP_COLUMNS == columns.SWEEP_COLUMNS
+
+
+def test_parquet_fields_carry_unit_and_description_from_the_table(tables, tmp_path) -> None:
+    """Shards get them from compute_shard, maxima and fits from io.write_table(fields=...)."""
+    import pandas as pd
+    import pyarrow.parquet as pq
+
+    from arcmax.io import write_table
+
+    schemas = dict(tables)
+    for kind in ("maxima", "fits"):
+        frame = pd.DataFrame({name: [1.0] for name in tables[kind].names})
+        path = tmp_path / f"{kind}.parquet"
+        write_table(frame, path, fields=columns.field_metadata(kind, frame.columns))
+        schemas[kind] = pq.read_schema(path)
+    for kind, schema in schemas.items():
+        for field in schema:
+            unit, description = columns.describe(kind, field.name)
+            assert field.metadata == {
+                b"unit": unit.encode(),
+                b"description": description.encode(),
+            }, (kind, field.name)

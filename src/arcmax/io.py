@@ -88,6 +88,7 @@ def write_table(
     frame: pd.DataFrame,
     path: str | os.PathLike[str],
     metadata: Mapping[str, str] | None = None,
+    fields: Mapping[str, Mapping[str, str]] | None = None,
 ) -> Path:
     """Write ``frame`` to Parquet (``.parquet``) or CSV (``.csv``), atomically.
 
@@ -103,6 +104,9 @@ def write_table(
         Destination; the suffix chooses the format.
     metadata : mapping of str to str, optional
         Added to the Parquet schema metadata (ignored for CSV).
+    fields : mapping of str to mapping of str to str, optional
+        Per column, the Parquet field metadata (e.g. ``unit`` and ``description``, from
+        :func:`arcmax.data.columns.field_metadata`; ignored for CSV).
 
     Returns
     -------
@@ -117,10 +121,31 @@ def write_table(
             import pyarrow as pa
 
             table = pa.Table.from_pandas(frame, preserve_index=False)
-            write_arrow(table, tmp, metadata)
+            write_arrow(with_field_metadata(table, fields or {}), tmp, metadata)
         else:
             frame.to_csv(tmp, index=False, lineterminator="\n")
     return final
+
+
+def with_field_metadata(table: Any, fields: Mapping[str, Mapping[str, str]]) -> Any:
+    """``table`` (a :class:`pyarrow.Table`) with the metadata of ``fields`` on its columns.
+
+    Columns not in ``fields`` keep theirs; the schema metadata is kept.  pandas, pyarrow and
+    DuckDB read the columns as before; ``pyarrow.parquet.read_schema(path).field(name)``
+    shows the metadata.
+    """
+    import pyarrow as pa
+
+    if not fields:
+        return table
+    schema = table.schema
+    new = [
+        f.with_metadata({k.encode(): v.encode() for k, v in fields[f.name].items()})
+        if f.name in fields
+        else f
+        for f in schema
+    ]
+    return pa.Table.from_arrays(table.columns, schema=pa.schema(new, metadata=schema.metadata))
 
 
 def write_arrow(table: Any, path: Path, metadata: Mapping[str, str] | None = None) -> None:

@@ -7,6 +7,7 @@ def main(smk) -> None:
 
     start_job(smk)
 
+    from arcmax.data.columns import field_metadata
     from arcmax.data.shards import iter_shards
     from arcmax.data.tables import maxima_table
     from arcmax.io import write_table
@@ -19,7 +20,7 @@ def main(smk) -> None:
         smk.params.angles_deg,
     )
     maxima = maxima_table(shards, smk.params.degrees)
-    write_table(maxima, smk.output.parquet)
+    write_table(maxima, smk.output.parquet, fields=field_metadata("maxima", maxima.columns))
     write_table(maxima, smk.output.csv)
     print(f"{len(maxima)} grid points from {len(smk.input.sweeps)} shards")
     print(maxima.head(50).to_string())

@@ -7,6 +7,7 @@ def main(smk) -> None:
 
     start_job(smk)
 
+    from arcmax.data.columns import field_metadata
     from arcmax.data.shards import iter_shards
     from arcmax.data.tables import fit_table
     from arcmax.io import write_table
@@ -19,7 +20,7 @@ def main(smk) -> None:
         smk.params.angles_deg,
     )
     fits = fit_table(shards, smk.params.degrees)
-    write_table(fits, smk.output.parquet)
+    write_table(fits, smk.output.parquet, fields=field_metadata("fits", fits.columns))
     write_table(fits, smk.output.csv)
     print(f"fitted {len(fits)} (point, degree) pairs with degrees {smk.params.degrees}")
 

@@ -16,6 +16,7 @@ A quantity that is both a column of a sweep (one value per angle) and of the opt
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from arcmax.study import OPTIMUM_OBJECTIVES
@@ -347,6 +348,17 @@ FINDINGS: dict[str, Column] = _table(
     Column("arc", "double", "degrees", "arc-length optimum theta*_arc"),
     Column("range", "double", "degrees", "range optimum theta*_range"),
 )
+
+
+def field_metadata(table: str, names: Iterable[str]) -> dict[str, dict[str, str]]:
+    """The Parquet field metadata of columns ``names`` of a table kind: ``unit`` and
+    ``description`` (:func:`describe`), for the columns the table documents."""
+    out = {}
+    for name in names:
+        unit, description = describe(table, name)
+        if unit is not None:
+            out[name] = {"unit": unit, "description": description}
+    return out
 
 
 def describe(table: str, name: str) -> tuple[str | None, str]:

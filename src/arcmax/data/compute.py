@@ -107,9 +107,13 @@ def _optima(
 
 
 def _arrow_table(columns: Mapping[str, np.ndarray], metadata: Mapping[str, str]) -> pa.Table:
-    """A table of float64 columns from NumPy buffers (no pandas import), with metadata."""
+    """A table of float64 columns from NumPy buffers (no pandas import), with metadata: the
+    schema's ``metadata``, and each column's unit and description from the column table."""
     import numpy as np
     import pyarrow as pa
+
+    from arcmax.data.columns import field_metadata
+    from arcmax.io import with_field_metadata
 
     arrays = {
         name: pa.Array.from_buffers(
@@ -119,7 +123,7 @@ def _arrow_table(columns: Mapping[str, np.ndarray], metadata: Mapping[str, str])
         )
         for name, values in columns.items()
     }
-    table = pa.table(arrays)
+    table = with_field_metadata(pa.table(arrays), field_metadata(metadata["arcmax.table"], arrays))
     return table.replace_schema_metadata({k.encode(): v.encode() for k, v in metadata.items()})
 
 

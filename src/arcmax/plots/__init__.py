@@ -1,0 +1,114 @@
+"""The study's figures: the paper's Figures 2-9, theta* against beta, the theta*(p, beta) map
+and the arc-length optimum beside the range optimum; and the maxima table for the report.
+
+One module per job:
+
+- :mod:`~arcmax.plots.style`: Matplotlib settings, colours, markers, size limits, the panel
+  grid, and :func:`save_figure` (reproducible PNG and PDF);
+- :mod:`~arcmax.plots.labels`: titles (from the figure table, :mod:`arcmax.figures`), names of
+  media, captions of a grid point, the stems of the figures drawn once per study;
+- :mod:`~arcmax.plots.trajectories`: Figs. 2-4, trajectories against vacuum;
+- :mod:`~arcmax.plots.arc_lengths`: Figs. 5-7, arc length against angle, and Fig. 9, the fits;
+- :mod:`~arcmax.plots.reference`: the engine's reference curves theta*(beta) and vacuum values;
+- :mod:`~arcmax.plots.summary`: Figs. 8, 10, 11 and 12, from the maxima table;
+- :mod:`~arcmax.plots.tables`: the maxima table as HTML;
+- :mod:`~arcmax.plots.jobs`: the figures of each plotting job and :func:`save_all`, what the
+  workflow's scripts call.
+
+Each ``figure_*`` function takes tables and returns a :class:`matplotlib.figure.Figure`.
+Importing this package selects Matplotlib's Agg backend (before any of its modules imports
+``pyplot``) and applies the style of :data:`RC_PARAMS` to Matplotlib's global settings
+(:mod:`arcmax.plots.style` says why at import).  Only plotting jobs and the findings import
+it.  The names below are re-exported so that ``from arcmax.plots import X`` keeps working.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+from arcmax.plots.arc_lengths import (
+    figure_arc_length,
+    figure_arc_length_together,
+    figure_fits,
+    format_length,
+    length_unit,
+)
+from arcmax.plots.jobs import arc_length_figures, save_all, summary_figures, trajectory_figures
+from arcmax.plots.labels import fixed_stem, medium_name, point_caption
+from arcmax.plots.reference import (
+    THETA_RANGE_VACUUM_DEG,
+    THETA_VACUUM_DEG,
+    reference_theta_max,
+)
+from arcmax.plots.style import (
+    MAX_COLUMNS,
+    MAX_CURVES,
+    MODEL_COLOURS,
+    PDF_METADATA,
+    PNG_METADATA,
+    RASTERIZE_ABOVE,
+    RC_PARAMS,
+    V0_MARKERS,
+    colours_for,
+    model_colour,
+    save_figure,
+)
+from arcmax.plots.summary import (
+    RANGE_COLUMNS,
+    SUMMARY_FIGURES,
+    figure_arc_vs_range,
+    figure_placeholder,
+    figure_theta_max_map,
+    figure_theta_max_vs_beta,
+    figure_theta_max_vs_exponent,
+    map_applicable,
+)
+from arcmax.plots.tables import HTML_MAX_ROWS, column_unit, maxima_html
+from arcmax.plots.trajectories import (
+    figure_trajectories,
+    figure_trajectories_side_by_side,
+    trajectory_frames,
+)
+
+__all__ = [
+    "HTML_MAX_ROWS",
+    "MAX_COLUMNS",
+    "MAX_CURVES",
+    "MODEL_COLOURS",
+    "PDF_METADATA",
+    "PNG_METADATA",
+    "RANGE_COLUMNS",
+    "RASTERIZE_ABOVE",
+    "RC_PARAMS",
+    "SUMMARY_FIGURES",
+    "THETA_RANGE_VACUUM_DEG",
+    "THETA_VACUUM_DEG",
+    "V0_MARKERS",
+    "arc_length_figures",
+    "colours_for",
+    "column_unit",
+    "figure_arc_length",
+    "figure_arc_length_together",
+    "figure_arc_vs_range",
+    "figure_fits",
+    "figure_placeholder",
+    "figure_theta_max_map",
+    "figure_theta_max_vs_beta",
+    "figure_theta_max_vs_exponent",
+    "figure_trajectories",
+    "figure_trajectories_side_by_side",
+    "fixed_stem",
+    "format_length",
+    "length_unit",
+    "map_applicable",
+    "maxima_html",
+    "medium_name",
+    "model_colour",
+    "point_caption",
+    "reference_theta_max",
+    "save_all",
+    "save_figure",
+    "summary_figures",
+    "trajectory_figures",
+    "trajectory_frames",
+]

@@ -1,0 +1,102 @@
+"""The look of every figure, and how figures are saved.
+
+Holds the Matplotlib settings (:data:`RC_PARAMS`), one colour per model
+(:data:`MODEL_COLOURS`; the exponents of model ``power`` are shades of its green), the markers
+of launch speeds, the limits that keep large studies readable (:data:`MAX_COLUMNS`,
+:data:`MAX_CURVES`, :data:`RASTERIZE_ABOVE`), the panel grid of multi-panel figures, and
+:func:`save_figure`, which writes PNG and PDF atomically and byte-reproducibly (fixed PDF
+creation date and producer, fixed PNG software tag, fixed SVG hash salt).
+
+Importing this module applies :data:`RC_PARAMS` to Matplotlib's global ``rcParams``; besides
+the Agg backend, which the package's ``__init__`` selects, nothing else in the package changes
+global state.  It stays an import side effect on purpose: :mod:`arcmax.science.findings`
+imports :data:`PNG_METADATA` from :mod:`arcmax.plots` after it has drawn its first figure and
+before it draws the others, so those figures are drawn with these settings.  Applying them
+later (in a ``style()`` context, or on this package's first figure) would change the bytes of
+the findings figures.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+from arcmax.io import atomic_output
+from arcmax.study import GridPoint
+
+#: One colour per model, in every figure (the paper draws linear red and quadratic purple).
+MODEL_COLOURS = {
+    "vacuum": "#222222",
+    "linear": "#d62728",
+    "quadratic": "#7b3294",
+    "power": "#1a9850",
+}
+#: Markers that tell launch speeds apart where several share a figure.
+V0_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+#: Most panels in one row of a multi-panel figure.
+MAX_COLUMNS = 3
+#: Most curves (fixed-beta lines in Fig. 8, exponents in Figs. 10 and 12) drawn one by one;
+#: more and they become a colour scale.
+MAX_CURVES = 12
+#: Above this many points a scatter is rasterized inside the PDF (vector files stay small).
+RASTERIZE_ABOVE = 2000
+
+#: Matplotlib settings of every figure; ``svg.hashsalt`` makes SVG ids reproducible too.
+RC_PARAMS = {
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "font.size": 10,
+    "axes.titlesize": 10,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "legend.fontsize": 8,
+    "legend.framealpha": 0.9,
+    "svg.hashsalt": "arcmax",
+    "pdf.compression": 6,
+}
+#: Metadata that keeps PNG and PDF bytes identical between runs.
+PNG_METADATA = {"Software": "arcmax (matplotlib)"}
+PDF_METADATA = {"Creator": "arcmax", "Producer": "arcmax (matplotlib)", "CreationDate": None}
+
+# Global, at import: see the module docstring for why.
+plt.rcParams.update(RC_PARAMS)
+
+
+def model_colour(model: str, p: float | None = None, ps: Sequence[float] = ()) -> str | tuple:
+    """The colour of a model; for ``power``, a shade of green set by ``p``'s rank in ``ps``."""
+    if model != "power" or p is None or len(ps) <= 1:
+        return MODEL_COLOURS[model]
+    ranks = sorted(ps)
+    shade = 0.45 + 0.5 * ranks.index(p) / (len(ranks) - 1)
+    return plt.get_cmap("Greens")(shade)
+
+
+def grid_shape(k: int, max_cols: int = MAX_COLUMNS) -> tuple[int, int]:
+    """Rows and columns for ``k`` panels, at most ``max_cols`` a row."""
+    cols = min(max(k, 1), max_cols)
+    return math.ceil(max(k, 1) / cols), cols
+
+
+def save_figure(fig: Figure, paths: Sequence[str | os.PathLike[str]]) -> None:
+    """Save ``fig`` to each path (format from the suffix), atomically and reproducibly."""
+    for path in paths:
+        fmt = Path(path).suffix.lstrip(".")
+        metadata = {"png": PNG_METADATA, "pdf": PDF_METADATA}.get(fmt)
+        with atomic_output(path) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=metadata)
+        # The first save has laid the figure out; keep that layout for the other formats
+        # rather than solving it again (a quarter of a plot job's time).
+        fig.set_layout_engine("none")
+    plt.close(fig)
+
+
+def colours_for(points: Sequence[GridPoint]) -> Mapping[GridPoint, Any]:
+    """The colour of each point: its model's, power shaded by p."""
+    ps = sorted({pt.p for pt in points if pt.model == "power"})
+    return {pt: model_colour(pt.model, pt.p, ps) for pt in points}

@@ -72,13 +72,6 @@ def test_engine_method_labels_are_the_table() -> None:
     assert {m: label for m, (label, _) in METHODS.items()} == models.MODEL_METHODS
 
 
-def test_plot_colours_are_the_table() -> None:
-    """Until plots.MODEL_COLOURS is the table's, it must hold the same colours."""
-    from arcmax.plots import MODEL_COLOURS
-
-    assert MODEL_COLOURS == models.MODEL_COLOURS
-
-
 def test_table_facts() -> None:
     """Exact: the facts the grid and the validation derive from each row."""
     assert [m.name for m in DRAG_MODELS] == ["vacuum", "linear", "quadratic", "power"]

@@ -14,6 +14,7 @@ from typing import Any
 from matplotlib.figure import Figure
 
 from arcmax.figures import FIGURES, figure_label
+from arcmax.models import FREE_EXPONENT_MODELS, MODEL_LABELS
 from arcmax.study import GridPoint, canonical_number
 
 
@@ -53,8 +54,8 @@ def medium_name(model: str, p: float, spell_p: Callable[[float], str] = canonica
         ``1.5``), as the figures of featured media (Figs. 2-7) write it, or ``"{:g}".format``
         (``1``, ``1.5``; six significant digits), as the summary figures (8, 10) write it.
     """
-    if model == "power":
-        return f"power p = {spell_p(p)}"
+    if model in FREE_EXPONENT_MODELS:
+        return f"{MODEL_LABELS[model]} p = {spell_p(p)}"
     return model
 
 

@@ -13,6 +13,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from arcmax.models import FREE_EXPONENT_MODELS
+
 #: The vacuum optimum, degrees: the root of dL/dtheta = 0 for L = sin + cos^2 artanh sin
 #: (the paper's 56.4658; arcmax.optimum("vacuum") gives 56.46580...).
 THETA_VACUUM_DEG = 56.465797
@@ -48,7 +50,7 @@ _REFERENCE_CACHE: dict[tuple, pd.DataFrame] = {}
 def _reference_theta_max(model: str, p: float, betas: np.ndarray, objective: str) -> pd.DataFrame:
     from arcmax.api import optima
 
-    kwargs: dict[str, Any] = {"p": p} if model == "power" else {}
+    kwargs: dict[str, Any] = {"p": p} if model in FREE_EXPONENT_MODELS else {}
     try:
         out = optima(model, n=betas, v0=1.0, g=1.0, objective=objective, **kwargs)
         return pd.DataFrame({"beta": betas, "theta_max_deg": out["theta_max_deg"]})

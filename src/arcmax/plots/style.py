@@ -28,15 +28,12 @@ import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
 from arcmax.io import atomic_output
+from arcmax.models import (
+    FREE_EXPONENT_MODELS,
+    MODEL_COLOURS,  # one colour per model, from the models table
+)
 from arcmax.study import GridPoint
 
-#: One colour per model, in every figure (the paper draws linear red and quadratic purple).
-MODEL_COLOURS = {
-    "vacuum": "#222222",
-    "linear": "#d62728",
-    "quadratic": "#7b3294",
-    "power": "#1a9850",
-}
 #: Markers that tell launch speeds apart where several share a figure.
 V0_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 #: Most panels in one row of a multi-panel figure.
@@ -70,7 +67,7 @@ plt.rcParams.update(RC_PARAMS)
 
 def model_colour(model: str, p: float | None = None, ps: Sequence[float] = ()) -> str | tuple:
     """The colour of a model; for ``power``, a shade of green set by ``p``'s rank in ``ps``."""
-    if model != "power" or p is None or len(ps) <= 1:
+    if model not in FREE_EXPONENT_MODELS or p is None or len(ps) <= 1:
         return MODEL_COLOURS[model]
     ranks = sorted(ps)
     shade = 0.45 + 0.5 * ranks.index(p) / (len(ranks) - 1)
@@ -98,5 +95,5 @@ def save_figure(fig: Figure, paths: Sequence[str | os.PathLike[str]]) -> None:
 
 def colours_for(points: Sequence[GridPoint]) -> Mapping[GridPoint, Any]:
     """The colour of each point: its model's, power shaded by p."""
-    ps = sorted({pt.p for pt in points if pt.model == "power"})
+    ps = sorted({pt.p for pt in points if pt.model in FREE_EXPONENT_MODELS})
     return {pt: model_colour(pt.model, pt.p, ps) for pt in points}

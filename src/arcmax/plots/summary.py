@@ -21,6 +21,7 @@ from matplotlib.colors import LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from arcmax.models import FREE_EXPONENT_MODELS
 from arcmax.plots.labels import fixed_stem, medium_name, set_title, wrap
 from arcmax.plots.reference import (
     REFERENCE_BELOW,
@@ -177,7 +178,7 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
 def _group_colours(groups: Sequence[tuple[str, float]]) -> tuple[dict, Normalize | None]:
     """Colours of (model, p) groups: model colours, or a colour scale of p when many."""
     if len(groups) <= MAX_CURVES:
-        ps = sorted({p for m, p in groups if m == "power"})
+        ps = sorted({p for m, p in groups if m in FREE_EXPONENT_MODELS})
         return {(m, p): model_colour(m, p, ps) for m, p in groups}, None
     norm = Normalize(min(p for _, p in groups), max(p for _, p in groups))
     cmap = plt.get_cmap("plasma")
@@ -454,7 +455,7 @@ def figure_arc_vs_range(maxima: pd.DataFrame) -> Figure:
             handles.append(Line2D([], [], ls="", label="dots: this study; lines: the engine"))
         if not has_range:
             handles.append(Line2D([], [], ls="", label="(no range optimum in this table)"))
-        if model == "power" and norm is None:
+        if model in FREE_EXPONENT_MODELS and norm is None:
             handles += [
                 Line2D([], [], ls="-", color=colours[g], label=f"p = {g[1]:g}") for g in groups
             ]

@@ -11,24 +11,15 @@ import pandas as pd
 #: Most rows the report's HTML table shows; the full table is maxima.parquet / maxima.csv.
 HTML_MAX_ROWS = 1000
 
-#: Units of the maxima columns that :data:`arcmax.datasets.UNITS` does not list.
-_EXTRA_UNITS = {
-    "range_theta_max_deg": "degrees",
-    "range_theta_max_uncertainty_deg": "degrees",
-    "range_max": "m",
-}
-
 
 def column_unit(name: str) -> str:
     """The unit of a maxima column, short: ``degrees``, ``m``, ``s``, ``-``."""
-    from arcmax.datasets import UNITS
+    from arcmax.data.columns import column
 
-    if name.startswith("fit_d") and name.endswith("_theta_max_deg"):
-        return "degrees"
-    unit = _EXTRA_UNITS.get(name) or UNITS.get(name, "-")
     if name == "n":
         return "SI (1/s linear, 1/m quadratic)"
-    return unit.split(" (")[0]
+    entry = column(name)
+    return entry.unit.split(" (")[0] if entry else "-"
 
 
 def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:

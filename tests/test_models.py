@@ -64,14 +64,6 @@ def test_params_and_cli_read_the_table() -> None:
     assert tuple(choices) == MODELS
 
 
-def test_engine_method_labels_are_the_table() -> None:
-    """Until engine.METHODS is built from the table, its labels must equal the table's."""
-    from arcmax.engine import METHODS
-
-    assert list(METHODS) == list(MODELS)
-    assert {m: label for m, (label, _) in METHODS.items()} == models.MODEL_METHODS
-
-
 def test_table_facts() -> None:
     """Exact: the facts the grid and the validation derive from each row."""
     assert [m.name for m in DRAG_MODELS] == ["vacuum", "linear", "quadratic", "power"]

@@ -28,8 +28,7 @@ from arcmax.data.columns import (
     OPTIMA_SHARD_COLUMNS,
     SWEEP_SHARD_COLUMNS,
 )
-from arcmax.data.shards import read_sweeps
-from arcmax.engine import METHODS
+from arcmax.data.shards import engine_method, read_sweeps
 
 POINTS = [
     ("vacuum", "0.0", "1.0", "0.0"),
@@ -194,7 +193,7 @@ def test_shard_schema_metadata(small_results: Path) -> None:
             assert meta["arcmax.g"] == "1.0"
             assert meta["arcmax.angles_count"] == "89"
             assert meta["arcmax.angles_sha256"] == angles_digest(angles)
-            method, accuracy = METHODS[model]
+            method, accuracy = engine_method(model)
             assert meta["arcmax.method"] == method
             assert float(meta["arcmax.stated_relative_accuracy"]) == accuracy
             assert not any("time" in k or "date" in k for k in meta), meta.keys()

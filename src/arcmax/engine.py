@@ -43,14 +43,6 @@ ACCURACY = 1e-10
 #: range below beta ~ 1e-37 at p = 0.25.
 BETA_NEGLIGIBLE = 1e-30
 
-#: Method and stated relative accuracy of each model, as recorded in result metadata.
-METHODS: dict[str, tuple[str, float]] = {
-    "vacuum": ("closed-form", ACCURACY),
-    "linear": ("closed-form+lambert-w; hodograph-quadrature near beta=0 and theta=0", ACCURACY),
-    "quadratic": ("hodograph-quadrature, closed-form speed", ACCURACY),
-    "power": ("hodograph-quadrature, quadrature speed", ACCURACY),
-}
-
 
 def dimensionless_flights(
     model: str, p: float | np.ndarray, beta: np.ndarray, theta: np.ndarray

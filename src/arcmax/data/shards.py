@@ -57,11 +57,13 @@ class ShardError(ValueError):
 
 
 def engine_method(model: str) -> tuple[str, float]:
-    """The engine's method name and stated relative accuracy for ``model``, read at run time."""
-    from arcmax.engine import METHODS
+    """How the engine computes ``model`` (its label in the models table,
+    :data:`arcmax.models.MODEL_METHODS`) and its stated relative accuracy
+    (:data:`arcmax.engine.ACCURACY`), as recorded in result metadata; read at run time."""
+    from arcmax.engine import ACCURACY
+    from arcmax.models import MODEL_METHODS
 
-    name, accuracy = METHODS[model]
-    return str(name), float(accuracy)
+    return MODEL_METHODS[model], float(ACCURACY)
 
 
 def shard_metadata(

@@ -147,13 +147,12 @@ class _Panels:
         q = q_ref[:, None] + pb[:, None] * partial
         v = c[:, None] * cz * self.inverse_root(q, p)
         v2 = v * v
-        wh = self.w[None, :] * half[:, None]
         sums = np.empty((5, len(a)))
-        sums[0] = (v2 * wh).sum(axis=1)
-        sums[1] = (v * wh).sum(axis=1)
-        sums[2] = (v2 / cz * wh).sum(axis=1)
+        sums[0] = (v2 @ self.w) * half
+        sums[1] = (v @ self.w) * half
+        sums[2] = ((v2 / cz) @ self.w) * half
         dy = v2 * np.abs(np.tanh(z))
-        sums[3] = (dy * wh).sum(axis=1)
+        sums[3] = (dy @ self.w) * half
         sums[4] = q_ref + pb * total
         far = a if from_top else b
         v_far = c * np.cosh(far) * self.inverse_root(sums[4], p)

@@ -25,12 +25,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.integrate import solve_ivp
 
-from arcmax.params import Medium, check_angles, make_medium
+from arcmax.params import LaunchProblem, check_angles, make_medium
 
 COLUMNS = ("arc_length", "flight_time", "range", "max_height", "impact_speed", "impact_angle_deg")
 
 
-def _solve_one(medium: Medium, theta: float, rtol: float, atol: float) -> tuple[float, ...]:
+def _solve_one(medium: LaunchProblem, theta: float, rtol: float, atol: float) -> tuple[float, ...]:
     n, g, p, v0 = medium.n, medium.g, medium.p, medium.v0
     L, T = medium.length_scale, medium.time_scale
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from arcmax.core.roots import brent
 from arcmax.engine import evaluate
-from arcmax.params import Medium, make_medium
+from arcmax.params import LaunchProblem, make_medium
 
 # Step of the five-point central difference for dL/dtheta, radians.  The truncation error is
 # O(h^4 L^(5)) ~ 1e-13 and the rounding error O(eps L / h) ~ 1e-13 at this step, so the root
@@ -34,7 +34,7 @@ _L_RESOLUTION = 4e-15
 _VERTICAL_FLOOR_DEG = 1e-7
 
 
-def _arc_length(medium: Medium, theta: np.ndarray) -> np.ndarray:
+def _arc_length(medium: LaunchProblem, theta: np.ndarray) -> np.ndarray:
     return evaluate(medium, theta)["arc_length"]
 
 
@@ -43,14 +43,14 @@ def _diff_step(theta: float) -> float:
     return min(_DIFF_STEP, 0.25 * (np.pi / 2 - theta), 0.25 * theta)
 
 
-def _arc_length_slope(medium: Medium, theta: float) -> float:
+def _arc_length_slope(medium: LaunchProblem, theta: float) -> float:
     """dL/dtheta by the five-point central difference (error O(h^4))."""
     h = _diff_step(theta)
     f = _arc_length(medium, theta + h * np.array([-2.0, -1.0, 1.0, 2.0]))
     return float((f[0] - 8.0 * f[1] + 8.0 * f[2] - f[3]) / (12.0 * h))
 
 
-def _stationary_maximum(medium: Medium) -> tuple[float, float]:
+def _stationary_maximum(medium: LaunchProblem) -> tuple[float, float]:
     """The global maximum of ``L(theta)`` on ``(0, pi/2]`` and its uncertainty in degrees."""
     grid = _arc_length(medium, _BRACKET_GRID)
     k = int(np.argmax(grid))
@@ -65,7 +65,7 @@ def _stationary_maximum(medium: Medium) -> tuple[float, float]:
     return theta, float(np.degrees(noise / curvature)) if curvature > 0 else float("inf")
 
 
-def _interior_root(medium: Medium, k: int) -> float:
+def _interior_root(medium: LaunchProblem, k: int) -> float:
     """The root of dL/dtheta next to the coarse grid's best point ``k``."""
     at = _BRACKET_GRID[k]
     slope = _arc_length_slope(medium, at)
@@ -84,7 +84,7 @@ def _interior_root(medium: Medium, k: int) -> float:
     return brent(lambda t: _arc_length_slope(medium, t), lo, hi, xtol=1e-14, rtol=1e-14)
 
 
-def _near_vertical_maximum(medium: Medium) -> tuple[float, float]:
+def _near_vertical_maximum(medium: LaunchProblem) -> tuple[float, float]:
     """The maximum when the coarse grid puts it at 90 degrees.
 
     ``L`` is even about the vertical, so 90 degrees is always stationary; under strong drag
@@ -107,7 +107,7 @@ def _near_vertical_maximum(medium: Medium) -> tuple[float, float]:
     return float(best), _flat_width_deg(medium, best)
 
 
-def _flat_width_deg(medium: Medium, theta: float) -> float:
+def _flat_width_deg(medium: LaunchProblem, theta: float) -> float:
     """How far from ``theta`` the arc length stays within its resolution of ``L(theta)``.
 
     Angles that close cannot be told apart from the maximum in double precision: this is the

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 from arcmax.core.flight import Flight
 from arcmax.core.optimize import maximise
 from arcmax.engine import dimensionless_flights, evaluate
-from arcmax.params import THETA_MIN_RAD, Medium, check_angles, make_medium
+from arcmax.params import THETA_MIN_RAD, LaunchProblem, check_angles, make_medium
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
@@ -135,8 +135,8 @@ def _angles(
 
 def _points(
     model: str, n: ArrayLike, v0: ArrayLike, g: ArrayLike, p: ArrayLike | None
-) -> list[Medium]:
-    """One validated :class:`Medium` per point of the broadcast ``n``, ``v0``, ``g`` (and ``p``).
+) -> list[LaunchProblem]:
+    """One validated :class:`LaunchProblem` per point of the broadcast ``n``, ``v0``, ``g``, ``p``.
 
     A scalar (or omitted) ``p`` is checked once, with the model, before the points; an array
     ``p`` is broadcast with the others and checked per point.

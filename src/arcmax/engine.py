@@ -1,4 +1,4 @@
-"""Dispatch of a validated :class:`~arcmax.params.Medium` to its numerical method.
+"""Dispatch of a validated :class:`~arcmax.params.LaunchProblem` to its numerical method.
 
 The core methods (:mod:`arcmax.core`) work in units ``v0 = g = 1``; this module picks the
 method for each angle and scales the results back: lengths by ``v0^2/g``, times by ``v0/g``,
@@ -30,7 +30,7 @@ from arcmax.core.hodograph import hodograph_flight
 from arcmax.core.linear import closed_form_ok, linear_flight
 from arcmax.core.vacuum import vacuum_flight
 from arcmax.core.vertical import vertical_flights
-from arcmax.params import Medium
+from arcmax.params import LaunchProblem
 
 #: The stated relative accuracy of arc length, flight time and range for
 #: ``0 <= beta <= BETA_MAX = 1e6`` (the tests measure ~1e-13 or better against independent
@@ -54,7 +54,7 @@ def dimensionless_flights(
     model : str
         A drag model of :data:`arcmax.params.MODELS` (``"vacuum"`` ignores ``beta``).
     p : float or numpy.ndarray
-        The model's velocity exponent (``Medium.p``; unused for vacuum): one for all pairs,
+        The model's velocity exponent (``LaunchProblem.p``; unused for vacuum): one for all pairs,
         or, for ``model="power"``, one per pair (an array of the shape of ``beta``, each
         already checked, 0.25 to 4), so that points with different exponents share a call.
     beta : numpy.ndarray
@@ -99,7 +99,7 @@ def dimensionless_flights(
     return out
 
 
-def dimensionless_flight(medium: Medium, theta: np.ndarray) -> Flight:
+def dimensionless_flight(medium: LaunchProblem, theta: np.ndarray) -> Flight:
     """Flight quantities in units ``v0 = g = 1`` for checked angles ``theta`` (radians).
 
     The single-medium form of :func:`dimensionless_flights`.
@@ -108,12 +108,12 @@ def dimensionless_flight(medium: Medium, theta: np.ndarray) -> Flight:
     return dimensionless_flights(medium.model, medium.p, np.full(theta.shape, medium.beta), theta)
 
 
-def evaluate(medium: Medium, theta: np.ndarray) -> dict[str, np.ndarray]:
+def evaluate(medium: LaunchProblem, theta: np.ndarray) -> dict[str, np.ndarray]:
     """The sweep quantities in physical units for checked angles ``theta``.
 
     Parameters
     ----------
-    medium : Medium
+    medium : LaunchProblem
         A validated launch problem (:func:`arcmax.params.make_medium`).
     theta : numpy.ndarray
         Launch angles, radians, already checked by :func:`arcmax.params.check_angles`.

@@ -24,7 +24,6 @@ __all__ = [
     "SCALE_RANGE",
     "THETA_MIN_RAD",
     "LaunchProblem",
-    "Medium",
     "check_angles",
     "make_medium",
 ]
@@ -86,11 +85,6 @@ class LaunchProblem:
     def time_scale(self) -> float:
         """``v0 / g``, seconds."""
         return self.v0 / self.g
-
-
-#: The former name of :class:`LaunchProblem` (it holds a whole launch, not only a medium),
-#: kept while modules outside the models work still import it.
-Medium = LaunchProblem
 
 
 def _drag_number(n: float, v0: float, g: float, p: float) -> float:

@@ -79,9 +79,9 @@ def test_study_imports_no_numpy() -> None:
     bad = {m for m in loaded if m.split(".")[0] in ("numpy", "pandas", "pyarrow", "scipy", "yaml")}
     assert not bad, sorted(bad)
     arcmax_modules = {m for m in loaded if m.startswith("arcmax.")}
-    assert all(m.startswith(("arcmax.study", "arcmax.models")) for m in arcmax_modules), sorted(
-        arcmax_modules
-    )
+    # The tables the DAG is built from: the study, the models and the figures (stems, labels).
+    tables = ("arcmax.study", "arcmax.models", "arcmax.figures")
+    assert all(m.startswith(tables) for m in arcmax_modules), sorted(arcmax_modules)
 
 
 def test_study_exports_what_it_lists() -> None:

@@ -116,3 +116,44 @@ def test_optima_name_the_point_with_a_bad_exponent():
         arcmax.optima("power", n=1.0, v0=1.0, p=[1.0, 5.0])
     with pytest.raises(ValueError, match=r"point 0 .*p=2.0\): .*model 'linear'"):
         arcmax.optima("linear", n=1.0, v0=1.0, p=[2.0])
+
+
+def test_a_shard_of_mixed_exponents_optimises_all_points_in_one_call(monkeypatch):
+    """compute_shard: sweep blocks of bounded memory, then one optimiser call per objective."""
+    import arcmax.api
+    import arcmax.datasets as datasets
+    from arcmax.study import angle_grid_deg, make_point
+
+    points = [
+        make_point("power", n, 1.0, p)
+        for n, p in [(0.01, 0.25), (0.5, 1.0), (2.0, 2.0), (30.0, 0.7), (300.0, 3.9)]
+    ]
+    angles = angle_grid_deg(0.5, 90.0, 0.5)
+    whole_sweep, whole = datasets.compute_shard("power", "0000", points, 9.81, angles)
+    calls = []
+    optima = arcmax.api.optima
+
+    def counted(*args, **kwargs):
+        calls.append(kwargs["objective"])
+        return optima(*args, **kwargs)
+
+    monkeypatch.setattr(arcmax.api, "optima", counted)
+    monkeypatch.setattr(datasets, "PAIRS_PER_CALL", 2 * len(angles))  # blocks of 2 points
+    done = []
+    sweep, best = datasets.compute_shard(
+        "power", "0000", points, 9.81, angles, lambda i, n: done.append((i, n))
+    )
+    assert sorted(calls) == ["arc_length", "range"]
+    assert done == [(2, 5), (4, 5), (5, 5)]
+    # Other batches round the last bits otherwise (see arcmax.engine.dimensionless_flights).
+    for name in ("arc_length", "range", "flight_time"):
+        np.testing.assert_allclose(sweep.column(name), whole_sweep.column(name), rtol=ULPS)
+    unc = np.maximum(best.column("theta_max_uncertainty_deg"), 1e-9)
+    d = np.abs(np.subtract(best.column("theta_max_deg"), whole.column("theta_max_deg")))
+    assert (d <= unc).all()
+    d = np.abs(
+        np.subtract(best.column("range_theta_max_deg"), whole.column("range_theta_max_deg"))
+    )
+    assert (d < 1e-9).all()
+    for name in ("arc_length_max", "range_max"):
+        np.testing.assert_allclose(best.column(name), whole.column(name), rtol=1e-13)

@@ -282,9 +282,10 @@ def compute_shard(
     """Sweep and optimise a shard's points; return the sweep and optima tables.
 
     The points (one model per shard, any mix of ``p``) go in blocks of bounded memory to the
-    engine (:func:`_flights`, one call per block) and to :func:`_optima`.  Rows are in the
-    order of ``points`` (sorted by n, v0, p), then angle.  ``progress(done, total)`` is called
-    after each block (every few hundred points).
+    engine (:func:`_flights`, one call per block), then all at once to :func:`_optima` (one
+    optimiser call per objective).  Rows are in the order of ``points`` (sorted by n, v0, p),
+    then angle.  ``progress(done, total)`` is called after each sweep block but the last
+    (points swept) and once the optima are done.
     """
     import numpy as np
 
@@ -316,11 +317,13 @@ def compute_shard(
         rows = (idx[:, None] * nang + np.arange(nang)).reshape(-1)
         for name, values in flights.items():
             sweep[name][rows] = values.reshape(-1)
-        for name, values in _optima(model, block, g, radians, flights).items():
-            best[name][idx] = values
         done += idx.size
-        if progress is not None:
+        if progress is not None and done < count:
             progress(done, count)
+    grids = {name: sweep[name].reshape(count, nang) for name in ("arc_length", "range")}
+    best.update(_optima(model, points, g, radians, grids))
+    if progress is not None:
+        progress(count, count)
     sweep_meta = shard_metadata("sweeps", model, shard, points, g, angles_deg)
     optima_meta = shard_metadata("optima", model, shard, points, g, angles_deg)
     return _arrow_table(sweep, sweep_meta), _arrow_table(best, optima_meta)

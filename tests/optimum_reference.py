@@ -57,11 +57,12 @@ def _stationary_maximum(medium: LaunchProblem) -> tuple[float, float]:
     if k == len(_BRACKET_GRID) - 1:
         return _near_vertical_maximum(medium)
     theta = _interior_root(medium, k)
-    # A slope error of a few ulps of L over the difference step, over the curvature.
+    # A slope error of the engine's noise in L (128 ulps, measured; arcmax 0.1 assumed 16)
+    # over the difference step, over the curvature.
     h = _diff_step(theta)
     f = _arc_length(medium, theta + h * np.array([-1.0, 0.0, 1.0]))
     curvature = abs(f[0] - 2.0 * f[1] + f[2]) / h**2
-    noise = 16.0 * np.finfo(float).eps * f[1] / h
+    noise = 128.0 * np.finfo(float).eps * f[1] / h
     return theta, float(np.degrees(noise / curvature)) if curvature > 0 else float("inf")
 
 

@@ -34,8 +34,15 @@ Method
    check of a caller-supplied bracket fails, that point is bracketed again on the built-in grid.
    Solving ``F' = 0`` rather than maximising ``F`` keeps the angle's full precision: the
    maximum is flat, and ``F`` alone pins it only to the square root of its own precision.
-3. **Uncertainty** of an interior root: a slope error of ``16 eps F / h`` over the curvature,
-   ``delta = 16 eps F / (h |F''|)`` (three more values), reported in degrees.
+3. **Uncertainty** of an interior root: a slope error of ``N eps F / h`` over the curvature,
+   ``delta = N eps F / (h |F''|)`` (three more values), reported in degrees, with ``N`` a
+   measured bound on the engine's noise in ``F`` between nearby angles
+   (``ObjectiveSpec.noise_ulps``).  Arc length: ``N = 128``; against a 40-digit mpmath
+   ``theta*`` at 27 resolved points of every model, the error reached 3.1 times the
+   uncertainty that ``N = 16`` gave (quadratic drag, ``beta = 800``) and is at most 0.39
+   times this one (the worst four are ``tests/test_uncertainty.py``).  Range: ``N = 16``;
+   against the closed form of linear drag (Lambert W) at 60 drag numbers from 0.01 to 1000,
+   the error is at most 0.16 times the uncertainty.
 4. **Near the vertical** (arc length only).  ``L`` is even about the vertical, so 90 degrees is
    always stationary; under strong drag the maximum lies within 1e-3 degrees of it, or at it.
    Where the bracket's argmax is 90 degrees, a grid in the distance from the vertical
@@ -89,8 +96,6 @@ VERTICAL_GAPS_DEG = np.logspace(-3, -7, 33)
 L_RESOLUTION = 4e-15
 #: Distances from the vertical below this are not resolved (the maximum is that flat there).
 VERTICAL_FLOOR_DEG = 1e-7
-#: Slope noise of the five-point difference, in ulps of F over the step (for the uncertainty).
-_NOISE_ULPS = 16.0
 _EPS = np.finfo(float).eps
 _GOLDEN = (np.sqrt(5.0) - 1.0) / 2.0
 _STENCIL = np.array([-2.0, -1.0, 1.0, 2.0])
@@ -118,6 +123,9 @@ class ObjectiveSpec:
         near-vertical branch applies).
     step_fraction : float
         The difference step is at most this fraction of ``theta`` (:func:`diff_step`).
+    noise_ulps : float
+        A bound on the engine's noise in the objective between nearby angles, in ulps: the
+        slope error of the uncertainty is ``noise_ulps eps F / h`` (item 3 above).
     """
 
     grid: np.ndarray
@@ -125,10 +133,15 @@ class ObjectiveSpec:
     window: tuple[float, float]
     even: bool
     step_fraction: float
+    noise_ulps: float
 
 
 def _spec(
-    low_deg: list[float], high_deg: list[float], even: bool, step_fraction: float
+    low_deg: list[float],
+    high_deg: list[float],
+    even: bool,
+    step_fraction: float,
+    noise_ulps: float,
 ) -> ObjectiveSpec:
     ends = np.radians(np.array([*low_deg, *high_deg]))
     ends[-1] = _RIGHT_ANGLE
@@ -140,6 +153,7 @@ def _spec(
         window=(float(ends[len(low_deg) - 1]), float(np.radians(high_deg[0]))),
         even=even,
         step_fraction=step_fraction,
+        noise_ulps=noise_ulps,
     )
 
 
@@ -154,13 +168,18 @@ def _spec(
 #: degrees), the arc length's ``theta/4`` as in arcmax 0.1.
 OBJECTIVES: dict[str, ObjectiveSpec] = {
     "arc_length": _spec(
-        [0.5], [89.75, 89.9, 89.95, 89.99, 89.999, 90.0], even=True, step_fraction=0.25
+        [0.5],
+        [89.75, 89.9, 89.95, 89.99, 89.999, 90.0],
+        even=True,
+        step_fraction=0.25,
+        noise_ulps=128.0,
     ),
     "range": _spec(
         [1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 0.01, 0.03, 0.1, 0.2, 0.3, 0.4, 0.5],
         [90.0],
         even=False,
         step_fraction=1e-3,
+        noise_ulps=16.0,
     ),
 }
 
@@ -266,7 +285,9 @@ def maximise(
             theta_star[again], uncertainty[again] = maximise(sub, again.size, kind)
             idx, root = idx[ok], root[ok]
         theta_star[idx] = root
-        uncertainty[idx] = _curvature_uncertainty(objective, idx, root, spec.step_fraction)
+        uncertainty[idx] = _curvature_uncertainty(
+            objective, idx, root, spec.step_fraction, spec.noise_ulps
+        )
     return theta_star, uncertainty
 
 
@@ -440,13 +461,13 @@ def _vertex_estimate(
 
 
 def _curvature_uncertainty(
-    objective: Objective, idx: np.ndarray, root: np.ndarray, fraction: float
+    objective: Objective, idx: np.ndarray, root: np.ndarray, fraction: float, noise_ulps: float
 ) -> np.ndarray:
-    """``16 eps F / (h |F''|)`` in degrees: a slope error of a few ulps over the curvature."""
+    """``noise_ulps eps F / (h |F''|)`` in degrees: the engine's slope noise over the curvature."""
     h = diff_step(root, fraction)
     f = _pairs(objective, idx, root[:, None] + h[:, None] * np.array([-1.0, 0.0, 1.0]))
     curvature = np.abs(f[:, 0] - 2.0 * f[:, 1] + f[:, 2]) / h**2
-    noise = _NOISE_ULPS * _EPS * f[:, 1] / h
+    noise = noise_ulps * _EPS * f[:, 1] / h
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(curvature > 0, np.degrees(noise / curvature), np.inf)
 

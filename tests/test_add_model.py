@@ -22,7 +22,7 @@ import pandas as pd
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PROJECT = ("Snakefile", "workflow", "config", "profiles", "src")
+PROJECT = ("Snakefile", "workflow", "config", "profiles", "src", "tests", "pyproject.toml")
 ROW = """\
     DragModel(
         name="cubic",
@@ -59,7 +59,8 @@ def changed_files(a: Path, b: Path) -> list[str]:
 
     for name in PROJECT:
         if (a / name).is_dir():
-            walk(filecmp.dircmp(a / name, b / name, ignore=["__pycache__"]), f"{name}/")
+            ignore = ["__pycache__", ".hypothesis"]
+            walk(filecmp.dircmp(a / name, b / name, ignore=ignore), f"{name}/")
         elif not filecmp.cmp(a / name, b / name, shallow=False):
             out.append(name)
     return sorted(out)
@@ -71,7 +72,9 @@ def project(tmp_path_factory) -> Path:
     for name in PROJECT:
         src = ROOT / name
         if src.is_dir():
-            shutil.copytree(src, where / name, ignore=shutil.ignore_patterns("__pycache__"))
+            shutil.copytree(
+                src, where / name, ignore=shutil.ignore_patterns("__pycache__", ".hypothesis")
+            )
         else:
             shutil.copy2(src, where / name)
     models = where / "src" / "arcmax" / "models.py"
@@ -96,6 +99,15 @@ def test_following_the_readme_touches_one_file_and_the_generated_schemas(project
         "workflow/schemas/config.schema.yaml",
         "workflow/schemas/grid_sheet.schema.yaml",
     ]
+
+
+def test_the_models_tests_pass_unedited_with_the_new_row(project) -> None:
+    done = run(
+        [sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", "tests/test_models.py"],
+        project,
+    )
+    assert done.returncode == 0, done.stdout[-3000:]
+    assert "test_every_model_of_the_table_meets_the_stated_accuracy[cubic" in done.stdout
 
 
 def test_the_api_takes_the_new_model(project) -> None:

@@ -65,9 +65,14 @@ def test_params_and_cli_read_the_table() -> None:
 
 
 def test_table_facts() -> None:
-    """Exact: the facts the grid and the validation derive from each row."""
-    assert [m.name for m in DRAG_MODELS] == ["vacuum", "linear", "quadratic", "power"]
-    assert models.MODELS_WITH_DRAG == {"linear", "quadratic", "power"}
+    """Exact: the paper's models and power-law drag, with the facts the grid and the
+    validation derive from each row (a new row may follow them; README, "Adding a drag
+    model")."""
+    paper = {"vacuum": 0.0, "linear": 1.0, "quadratic": 2.0, "power": None}
+    assert list(MODELS)[:3] == ["vacuum", "linear", "quadratic"] and MODELS[-1] == "power"
+    assert {m: models.MODEL_EXPONENTS[m] for m in paper} == paper
+    assert models.MODELS_WITH_DRAG == {m.name for m in DRAG_MODELS if m.exponent != 0.0}
+    assert "vacuum" not in models.MODELS_WITH_DRAG and "power" in models.MODELS_WITH_DRAG
     assert models.FREE_EXPONENT_MODELS == {"power"}
     assert models.FREE_MODEL == "power"
     assert P_RANGE == (0.25, 4.0)

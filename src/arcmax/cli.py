@@ -234,7 +234,7 @@ def build_parser() -> argparse.ArgumentParser:
     ver.add_argument("archive", help="path to results/<study>.tar.gz")
     chk = command(
         "check-config",
-        help="validate a study config as the pipeline would, naming file and line",
+        help="validate a study config as the pipeline would (YAML errors with file and line)",
         description=(
             "Validate a study config as `snakemake --configfile FILE` would, without running "
             "anything: YAML syntax (with file, line and column, which Snakemake's own message "

@@ -19,6 +19,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from arcmax.models import MODELS
 from arcmax.study import OPTIMUM_OBJECTIVES
 
 
@@ -64,7 +65,7 @@ _UNRESOLVED = "maximising angles closer than this are not resolved by double pre
 #: Every column of the sweep and optima shards, ``maxima`` and ``fits``, by name.
 COLUMNS: dict[str, Column] = _table(
     # The grid point: the Hive partition ``model`` and the float parameters.
-    Column("model", "string", "-", "drag model: vacuum, linear, quadratic or power"),
+    Column("model", "string", "-", f"drag model: {', '.join(MODELS[:-1])} or {MODELS[-1]}"),
     Column(
         "n",
         "double",

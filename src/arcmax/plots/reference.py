@@ -21,8 +21,8 @@ THETA_VACUUM_DEG = 56.465797
 #: The vacuum range optimum, degrees.
 THETA_RANGE_VACUUM_DEG = 45.0
 
-#: Betas of the engine's reference curves in Fig. 10: 1e-3 to 1e3, 8 a decade.
-_REFERENCE_BETAS = 10.0 ** np.linspace(-3.0, 3.0, 49)
+#: Betas of the engine's reference curves in Figs. 10 and 12: 1e-3 to 1e3, 16 a decade.
+_REFERENCE_BETAS = 10.0 ** np.linspace(-3.0, 3.0, 97)
 #: A (model, p) with fewer betas than this in a study gets the engine's reference curves.
 REFERENCE_BELOW = 5
 

@@ -7,7 +7,6 @@ the data card and the RO-Crate describe every column from that entry.
 import pyarrow as pa
 import pytest
 
-import arcmax.api
 from arcmax.data import columns
 from arcmax.data.compute import compute_shard
 from arcmax.data.crate import column_description
@@ -70,11 +69,6 @@ def test_the_data_card_and_the_crate_describe_every_column(tables) -> None:
             ), (table, name)
             assert column_description(table, name) == (entry.unit, entry.meaning(table))
     assert column_description("maxima", "no_such_column") == (None, "undocumented column")
-
-
-def test_copies_elsewhere_agree_with_the_table() -> None:
-    """Until it is derived from it: the API's sweep columns."""
-    assert arcmax.api.SWEEP_COLUMNS == columns.SWEEP_COLUMNS
 
 
 def test_parquet_fields_carry_unit_and_description_from_the_table(tables, tmp_path) -> None:

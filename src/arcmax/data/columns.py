@@ -19,6 +19,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from arcmax.api import SWEEP_COLUMNS as API_SWEEP_COLUMNS
 from arcmax.models import MODELS
 from arcmax.study import OPTIMUM_OBJECTIVES
 
@@ -170,17 +171,8 @@ def column(name: str) -> Column | None:
 #: Hive partition ``model=<m>``).
 PARAMETER_COLUMNS = ("n", "v0", "p", "g", "beta")
 
-#: Columns of :func:`arcmax.sweep`, in order: the angle, then the flight there.
-SWEEP_COLUMNS = (
-    "theta_rad",
-    "theta_deg",
-    "arc_length",
-    "flight_time",
-    "range",
-    "max_height",
-    "impact_speed",
-    "impact_angle_deg",
-)
+#: Columns of :func:`arcmax.sweep`, in order: the angle, then the flight there (the API's).
+SWEEP_COLUMNS = API_SWEEP_COLUMNS
 
 #: Columns of the range optimum, in the optimum tables when it is computed.
 _RANGE_OPTIMUM_COLUMNS = (

@@ -16,14 +16,23 @@ import sys
 
 import numpy as np
 
+from arcmax.models import DRAG_MODELS, FREE_MODEL
+
+
+def model_of(p: float) -> str:
+    """The model that computes exponent ``p``: the model of the models table whose drag has
+    that fixed exponent (``linear`` for 1, ``quadratic`` for 2), else the free-exponent one
+    (``power``)."""
+    for model in DRAG_MODELS:
+        if model.has_drag and model.exponent == p:
+            return model.name
+    return FREE_MODEL
+
 
 def model_args(p: float) -> dict:
-    """``optimum`` keyword arguments for exponent ``p``: linear and quadratic by name."""
-    if p == 1.0:
-        return {"model": "linear"}
-    if p == 2.0:
-        return {"model": "quadratic"}
-    return {"model": "power", "p": float(p)}
+    """``optimum`` keyword arguments for exponent ``p`` (:func:`model_of`)."""
+    model = model_of(p)
+    return {"model": model} if model != FREE_MODEL else {"model": model, "p": float(p)}
 
 
 def optima_pairs(ps, betas, objective: str = "arc_length") -> dict[str, np.ndarray]:
@@ -73,13 +82,10 @@ def arc_length_pairs(ps, betas, theta_rad) -> np.ndarray:
 
 
 def _by_model(ps: np.ndarray):
-    """``(model, mask)`` of the non-empty groups of exponents ``ps``, as :func:`model_args`."""
-    linear, quadratic = ps == 1.0, ps == 2.0
-    for model, sel in (("linear", linear), ("quadratic", quadratic)):
-        if sel.any():
-            yield model, sel
-    if (power := ~(linear | quadratic)).any():
-        yield "power", power
+    """``(model, mask)`` of the non-empty groups of exponents ``ps``, as :func:`model_of`."""
+    models = np.array([model_of(float(p)) for p in ps])
+    for model in dict.fromkeys(models.tolist()):
+        yield model, models == model
 
 
 def theta_max(p: float, beta: float) -> tuple[float, float, bool]:

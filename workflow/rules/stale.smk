@@ -12,6 +12,26 @@ onstart:
 
 onsuccess:
     _remove_stale()
+    _cancel_scheduler_timers()
+
+
+onerror:
+    _cancel_scheduler_timers()
+
+
+def _cancel_scheduler_timers():
+    """Let the run end as soon as its last job has: cancel the scheduler's pending re-checks.
+
+    Snakemake's scheduler re-checks its queue once per --max-jobs-per-timespan (1 s) with a
+    threading.Timer, which is not a daemon thread, so the process waited up to a second after
+    the run was over for the last one to fire (about 10% of the paper study's wall time).  By
+    onsuccess/onerror the scheduler has finished; its timers only wake a loop that has ended.
+    """
+    import threading
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
 
 
 def _remove_stale():

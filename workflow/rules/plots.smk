@@ -6,6 +6,7 @@ rule plot_trajectories:
         "logs/{study}/plot_trajectories.log",
     benchmark:
         "logs/{study}/plot_trajectories.benchmark.tsv"
+    priority: 1
     conda:
         "../envs/arcmax.yaml"
     threads: 1
@@ -31,6 +32,7 @@ rule plot_arc_lengths:
         "logs/{study}/plot_arc_lengths.log",
     benchmark:
         "logs/{study}/plot_arc_lengths.benchmark.tsv"
+    priority: 1
     conda:
         "../envs/arcmax.yaml"
     threads: 1
@@ -63,7 +65,7 @@ rule plot_summary:
         "logs/{study}/plot_summary.log",
     benchmark:
         "logs/{study}/plot_summary.benchmark.tsv"
-    priority: 2
+    priority: 1
     conda:
         "../envs/arcmax.yaml"
     threads: 1

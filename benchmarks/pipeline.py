@@ -12,10 +12,13 @@ in one run on this machine:
   clean with every output (sweeps, optima, fits, maxima, figures; not the archive): wall
   time, per rule the number of jobs and the peak resident memory of its largest job (from
   the rules' ``benchmark:`` files), and the time per point;
-- the engine alone on the same points in this one process: ``arcmax.data.compute.compute_shard``
+- the engine alone on the same points in one process: ``arcmax.data.compute.compute_shard``
   of all points, the numerics a shard job runs, without Snakemake, files or study-wide jobs.
   ``--engine-sample K`` times K points drawn at random (seeded) instead and scales to all points
-  (recorded as ``engine_points_timed``).
+  (recorded as ``engine_points_timed``).  It runs twice, each time in a fresh process: with
+  one BLAS/OpenMP thread, as every pipeline job runs (``engine_only_s``, the baseline of
+  ``pipeline_over_engine``), and with the libraries' default threads
+  (``engine_only_default_threads_s``, ``pipeline_over_engine_default_threads``).
 
 It prints a table and writes ``benchmarks/pipeline.json``.  The targets (issue 7): 10^4
 points <= 60 s, 10^5 <= 10 min, time per point flat within 2x from 10^3 to 10^5, the paper
@@ -121,7 +124,7 @@ def peak_memory(project: Path, study: str) -> dict[str, dict[str, float]]:
     return out
 
 
-def engine_only(config: dict, sample: int | None) -> tuple[float, int]:
+def _engine_only_here(config: dict, sample: int | None) -> tuple[float, int]:
     """Seconds of compute_shard over the study's points in this process (scaled if sampled)."""
     from arcmax.data.compute import compute_shard
     from arcmax.study import angle_grid_deg, make_point
@@ -142,6 +145,37 @@ def engine_only(config: dict, sample: int | None) -> tuple[float, int]:
         compute_shard("power", "0000", points[i : i + 500], float(config["g"]), angles)
     elapsed = time.perf_counter() - start
     return elapsed * total / len(points), len(points)
+
+
+def engine_only(config: dict, sample: int | None, threads: int | None) -> tuple[float, int]:
+    """:func:`_engine_only_here` in a fresh process, with ``threads`` BLAS/OpenMP threads.
+
+    ``threads=1`` is what every pipeline job runs with (``arcmax.job.limit_threads`` sizes
+    the pools to the rule's ``threads: 1``), so it times the same numerics the jobs run;
+    ``None`` leaves the pools at the libraries' default (one thread per core here), which
+    speeds the engine's matrix-vector products by up to a third and makes that baseline vary
+    with what else the machine runs.  A fresh process each time: the thread pools are sized
+    once, when NumPy is first imported.
+    """
+    env = dict(os.environ)
+    for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.pop(name, None)
+        if threads is not None:
+            env[name] = str(threads)
+    done = subprocess.run(
+        [
+            sys.executable,
+            __file__,
+            "--engine-only",
+            json.dumps({"config": config, "sample": sample}),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=True,
+    )
+    seconds, timed = json.loads(done.stdout.strip().splitlines()[-1])
+    return float(seconds), int(timed)
 
 
 def bytecode_state() -> str:
@@ -179,15 +213,18 @@ def run_study(root: Path, name: str, config: dict | None, cores: int, sample: in
     }
     if config is not None:
         points = len(config["grid"]["n"]) * len(config["grid"]["p"])
-        engine_s, timed = engine_only(config, sample)
+        engine_s, timed = engine_only(config, sample, threads=1)
+        default_s, _ = engine_only(config, sample, threads=None)
         record.update(
             {
                 "points": points,
                 "angles": 180,
                 "s_per_point": wall_s / points,
                 "engine_only_s": round(engine_s, 3),
+                "engine_only_default_threads_s": round(default_s, 3),
                 "engine_points_timed": timed,
                 "pipeline_over_engine": wall_s / engine_s,
+                "pipeline_over_engine_default_threads": wall_s / default_s,
             }
         )
     shutil.rmtree(project, ignore_errors=True)
@@ -230,7 +267,12 @@ def main() -> None:
     )
     parser.add_argument("--no-paper", action="store_true", help="skip the paper study")
     parser.add_argument("--output", type=Path, default=REPO / "benchmarks" / "pipeline.json")
+    parser.add_argument("--engine-only", help=argparse.SUPPRESS)  # internal: engine_only()
     args = parser.parse_args()
+    if args.engine_only:
+        job = json.loads(args.engine_only)
+        print(json.dumps(_engine_only_here(job["config"], job["sample"])))
+        return
     import arcmax
 
     results = []
@@ -257,15 +299,20 @@ def main() -> None:
     }
     record.update(scaling([r for r in results if "points" in r]))
     args.output.write_text(json.dumps(record, indent=2) + "\n")
-    print("\n| study | points | jobs | DAG s | wall s | ms/point | engine s | ratio | peak MB |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print(
+        "\n| study | points | jobs | DAG s | wall s | ms/point | engine s (1 thread) | ratio "
+        "| engine s (default threads) | ratio | peak MB |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in results:
         peak = max((v["max_rss_mb"] for v in r["per_rule"].values()), default=math.nan)
         print(
             f"| {r['study']} | {r.get('points', '-')} | {r['jobs'].get('total', 0)} | "
             f"{r['dry_run_s']:.1f} | {r['wall_s']:.1f} | "
             f"{1e3 * r.get('s_per_point', math.nan):.1f} | {r.get('engine_only_s', math.nan):.1f}"
-            f" | {r.get('pipeline_over_engine', math.nan):.2f} | {peak:.0f} |"
+            f" | {r.get('pipeline_over_engine', math.nan):.2f}"
+            f" | {r.get('engine_only_default_threads_s', math.nan):.1f}"
+            f" | {r.get('pipeline_over_engine_default_threads', math.nan):.2f} | {peak:.0f} |"
         )
 
 

@@ -90,3 +90,23 @@ def test_study_exports_what_it_lists() -> None:
     assert sorted(arcmax.study.__all__) == sorted(set(arcmax.study.__all__))
     for name in arcmax.study.__all__:
         assert hasattr(arcmax.study, name), name
+
+
+def test_jobs_that_need_no_special_functions_load_no_scipy() -> None:
+    """scipy.special (about 0.2 s to import) is loaded only where a special function is
+    evaluated: a vacuum or quadratic shard, and the maxima and fit jobs, never load scipy."""
+    loaded = _loaded(
+        "from arcmax.study import make_point\n"
+        "from arcmax.data.compute import compute_shard\n"
+        "import arcmax.data.tables, arcmax.data.shards, arcmax.data.columns\n"
+        "for model in ('vacuum', 'quadratic'):\n"
+        "    compute_shard(model, '0000', [make_point(model, 0.5, 1.0, None)], 1.0, [20.0, 40.0])"
+    )
+    assert not {m for m in loaded if m.split(".")[0] == "scipy"}, "scipy loaded"
+    # The linear model's closed form needs Lambert W: it loads scipy.special on first use.
+    loaded = _loaded(
+        "from arcmax.study import make_point\n"
+        "from arcmax.data.compute import compute_shard\n"
+        "compute_shard('linear', '0000', [make_point('linear', 0.5, 1.0, None)], 1.0, [20.0])"
+    )
+    assert "scipy.special" in loaded

@@ -67,3 +67,35 @@ def test_sigterm_unwinds_finally_blocks(tmp_path):
     )
     assert done.returncode == 128 + signal.SIGTERM
     assert (tmp_path / "cleaned").exists()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc's mallopt")
+def test_keep_freed_memory_cuts_a_shards_page_faults(tmp_path):
+    """A shard's numerics, after keep_freed_memory, reuse freed memory: under half the page
+    faults of the same shard with malloc's defaults (measured: about a quarter)."""
+    code = """
+        import resource, sys
+        from arcmax.job import keep_freed_memory
+        if sys.argv[1] == "tuned":
+            assert keep_freed_memory()
+        from arcmax.data.compute import compute_shard
+        from arcmax.study import angle_grid_deg, make_point
+        points = [make_point("power", n, 1.0, p) for n in (0.01, 0.3, 10.0) for p in (0.5, 3.0)]
+        angles = angle_grid_deg(0.5, 90.0, 0.5)
+        compute_shard("power", "0000", points[:1], 1.0, angles)  # imports, first allocations
+        before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+        compute_shard("power", "0000", points * 8, 1.0, angles)
+        print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+        """
+    faults = {}
+    for mode in ("default", "tuned"):
+        done = subprocess.run(
+            [sys.executable, "-c", textwrap.dedent(code), mode],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert done.returncode == 0, done.stderr
+        faults[mode] = int(done.stdout)
+    assert faults["tuned"] < 0.5 * faults["default"], faults

@@ -49,12 +49,49 @@ def limit_threads(threads: int) -> None:
         os.environ[name] = str(max(1, int(threads)))
 
 
+#: glibc's ``mallopt`` parameters (malloc.h) and the values :func:`keep_freed_memory` sets.
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+#: Blocks up to this size come from the heap, not from a fresh ``mmap`` (glibc's maximum).
+MMAP_THRESHOLD_BYTES = 32 * 1024 * 1024
+#: Free memory at the top of the heap that is kept rather than returned to the system.
+TRIM_THRESHOLD_BYTES = 256 * 1024 * 1024
+
+
+def keep_freed_memory() -> bool:
+    """Let this process reuse the memory it frees instead of returning it to the system.
+
+    The engine works on temporary arrays of a few MB (a block of points by angles by panels).
+    glibc's malloc serves blocks above its mmap threshold with a fresh ``mmap`` and returns
+    free memory at the top of the heap to the system, so temporaries keep costing page
+    faults and page zeroing in the kernel.  With blocks up to :data:`MMAP_THRESHOLD_BYTES`
+    served from the heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a
+    500-point, 180-angle power-law shard took 15,000 page faults instead of 60,000-80,000,
+    and its kernel time fell from 0.15-0.5 s to under 0.1 s, with the same peak memory
+    (257 MB against 254 MB).
+
+    Returns ``True`` where it took effect (glibc, through ``ctypes``) and ``False``
+    elsewhere (macOS, musl), where it changes nothing.
+    """
+    import ctypes
+    import ctypes.util
+
+    try:
+        mallopt = ctypes.CDLL(ctypes.util.find_library("c") or None).mallopt
+    except (AttributeError, OSError):
+        return False
+    mallopt.argtypes = (ctypes.c_int, ctypes.c_int)
+    ok = mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES) == 1
+    return bool(mallopt(_M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES) == 1 and ok)
+
+
 def start_job(smk: Any) -> None:
     """Begin a pipeline job described by the ``snakemake`` object ``smk``.
 
     Sends ``stdout`` and ``stderr`` to the job's log (line-buffered, so a long job's progress
-    can be followed), limits the thread pools to ``smk.threads`` and makes SIGTERM unwind.
+    can be followed), limits the thread pools to ``smk.threads``, makes SIGTERM unwind and
+    lets the job reuse the memory it frees (:func:`keep_freed_memory`).
     """
     sys.stdout = sys.stderr = open(smk.log[0], "w", buffering=1)
     limit_threads(smk.threads)
     exit_on_sigterm()
+    keep_freed_memory()

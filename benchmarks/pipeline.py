@@ -127,7 +127,10 @@ def peak_memory(project: Path, study: str) -> dict[str, dict[str, float]]:
 def _engine_only_here(config: dict, sample: int | None) -> tuple[float, int]:
     """Seconds of compute_shard over the study's points in this process (scaled if sampled)."""
     from arcmax.data.compute import compute_shard
+    from arcmax.job import keep_freed_memory
     from arcmax.study import angle_grid_deg, make_point
+
+    keep_freed_memory()  # as every pipeline job does (arcmax.job.start_job)
 
     grid = config["grid"]
     points = [
@@ -151,7 +154,8 @@ def engine_only(config: dict, sample: int | None, threads: int | None) -> tuple[
     """:func:`_engine_only_here` in a fresh process, with ``threads`` BLAS/OpenMP threads.
 
     ``threads=1`` is what every pipeline job runs with (``arcmax.job.limit_threads`` sizes
-    the pools to the rule's ``threads: 1``), so it times the same numerics the jobs run;
+    the pools to the rule's ``threads: 1``), so it times the same numerics the jobs run, with
+    the same malloc settings (``arcmax.job.keep_freed_memory``);
     ``None`` leaves the pools at the libraries' default (one thread per core here), which
     speeds the engine's matrix-vector products by up to a third and makes that baseline vary
     with what else the machine runs.  A fresh process each time: the thread pools are sized

@@ -115,3 +115,10 @@ def test_readme_block_is_the_computed_table():
         assert c2 == pytest.approx(res["c2_deg"], abs=max(10 * res["c2_error_deg"], 2e-6))
     (pc,) = wd.critical_exponents()
     assert f"p_c = {pc:.7f}" in block
+
+
+def test_cached_rule_is_the_fresh_one():
+    x, w = np.polynomial.legendre.leggauss(wd.GAUSS_NODES)
+    cx, cw = wd._unit_gauss(wd.GAUSS_NODES)
+    assert np.array_equal(cx, 0.5 * (x + 1.0)) and np.array_equal(cw, 0.5 * w)
+    assert not cx.flags.writeable and not cw.flags.writeable

@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from functools import cache
 
 import numpy as np
 from scipy.optimize import brentq
@@ -87,6 +88,22 @@ def _check_p(p: float) -> float:
     return x
 
 
+@cache
+def _unit_gauss(nodes: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes and weights of the ``nodes``-point Gauss-Legendre rule mapped to ``[0, 1]``.
+
+    ``numpy.polynomial.legendre.leggauss`` on ``[-1, 1]``, then ``x -> (x + 1)/2``,
+    ``w -> w/2``; computed once per ``nodes`` (the rule costs ~0.6 ms, a :func:`c1` without
+    it ~0.07 ms, and the critical-exponent scan calls :func:`c1` hundreds of times).  The
+    arrays are read-only: the same values as computing them afresh, bit for bit.
+    """
+    x, w = np.polynomial.legendre.leggauss(nodes)
+    x, w = 0.5 * (x + 1.0), 0.5 * w
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
+
+
 def first_order_arc_length(
     p: float, theta: float, nodes: int = GAUSS_NODES
 ) -> tuple[float, float]:
@@ -94,10 +111,9 @@ def first_order_arc_length(
 
     ``L(theta, beta) = L0(theta) + beta L1(theta) + O(beta^2)`` in units ``v0 = g = 1``
     (multiply by ``v0^2/g`` for metres); the integrals of the module docstring, by
-    ``nodes``-point Gauss-Legendre quadrature.
+    ``nodes``-point Gauss-Legendre quadrature (:func:`_unit_gauss`).
     """
-    x, w = np.polynomial.legendre.leggauss(nodes)
-    x, w = 0.5 * (x + 1.0), 0.5 * w
+    x, w = _unit_gauss(nodes)
     s, c = math.sin(theta), math.cos(theta)
     q = 0.5 * (p - 1.0)
     ath = math.atanh(s)

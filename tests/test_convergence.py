@@ -67,3 +67,45 @@ def test_degrees_needed():
 def test_unknown_basis():
     with pytest.raises(ValueError, match="basis"):
         cv.fitted_maximum_deg("legendre", cv.PAPER_GRID_RAD, cv.PAPER_GRID_RAD, 3)
+
+
+def _numpy_polish(basis, theta, arc, degree):
+    """The polish as NumPy does it: Newton with the fit's own ``deriv`` objects."""
+    poly, (lo, hi), back = cv._fit(basis, theta, arc, degree)
+    x = np.linspace(lo, hi, 4001)
+    k = int(np.argmax(poly(x)))
+    if k in (0, len(x) - 1):
+        return float("nan")
+    with np.errstate(all="ignore"):
+        xm = cv._newton(poly.deriv(1), poly.deriv(2), x[k])
+    if not (x[k - 1] <= xm <= x[k + 1]):
+        xm = x[k]
+    return math.degrees(float(back(xm)))
+
+
+@pytest.mark.parametrize("basis", cv.BASES)
+def test_float_polish_is_numpys_bit_for_bit(rows, basis):
+    # The Newton polish on floats does NumPy's operations in NumPy's order: every fitted
+    # maximum, up to degree 35 where the monomial basis is at its noisiest, is the same double.
+    from arcmax.api import sweep_arrays
+
+    theta = cv.PAPER_GRID_RAD
+    for kw, beta in (({"model": "linear"}, 1.0), ({"model": "power", "p": 0.5}, 1.0)):
+        arc = sweep_arrays(theta_rad=theta, n=beta, **kw)["arc_length"]
+        for degree in range(1, 36):
+            new = cv.fitted_maximum_deg(basis, theta, arc, degree)
+            old = _numpy_polish(basis, theta, arc, degree)
+            assert (math.isnan(new) and math.isnan(old)) or new == old, degree
+
+
+def test_float_evaluators_are_numpys():
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 7, 26):
+        c = rng.normal(size=n)
+        mono = np.poly1d(c)
+        cheb = np.polynomial.Chebyshev(c, domain=[0.03, 1.4])
+        f_mono, _ = cv._float_evaluators(mono, mono)
+        f_cheb, _ = cv._float_evaluators(cheb, cheb)
+        for x in rng.uniform(-2, 2, 50):
+            assert f_mono(float(x)) == mono(x)
+            assert f_cheb(float(x)) == cheb(x)

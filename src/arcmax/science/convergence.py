@@ -72,15 +72,73 @@ def fitted_maximum_deg(basis: str, theta: np.ndarray, arc: np.ndarray, degree: i
     if k in (0, len(x) - 1):
         return float("nan")
     d1, d2 = poly.deriv(1), poly.deriv(2)
-    xm = x[k]
-    for _ in range(50):
-        step = d1(xm) / d2(xm)
-        xm -= step
-        if abs(step) < 1e-15 * max(1.0, abs(xm)):
-            break
+    try:
+        xm = _newton(*_float_evaluators(d1, d2), float(x[k]))
+    except ZeroDivisionError:  # a zero curvature: NumPy's inf/nan semantics, as they were
+        xm = _newton(d1, d2, x[k])
     if not (x[k - 1] <= xm <= x[k + 1]):  # pragma: no cover - Newton left the bracket
         xm = x[k]
     return math.degrees(float(back(xm)))
+
+
+#: Newton steps of the polish, and its relative step tolerance.
+_NEWTON_STEPS = 50
+_NEWTON_RTOL = 1e-15
+
+
+def _newton(d1, d2, xm):
+    """Newton's method on ``d1`` (the fit's slope) from ``xm``: at most :data:`_NEWTON_STEPS`
+    steps, stopping at a step below :data:`_NEWTON_RTOL` times ``max(1, |xm|)``."""
+    for _ in range(_NEWTON_STEPS):
+        step = d1(xm) / d2(xm)
+        xm -= step
+        if abs(step) < _NEWTON_RTOL * max(1.0, abs(xm)):
+            break
+    return xm
+
+
+def _float_evaluators(d1, d2):
+    """``d1`` and ``d2`` (``numpy.poly1d`` or ``numpy.polynomial.Chebyshev``) as functions
+    of one Python float, doing NumPy's own arithmetic on it.
+
+    ``poly1d`` evaluates by Horner's rule from ``y = 0`` (``numpy.polyval``); a Chebyshev
+    series maps its argument by ``off + scl x`` (``mapparms``) and sums by Clenshaw's
+    recurrence (``numpy.polynomial.chebyshev.chebval``).  The same IEEE operations in the
+    same order on floats instead of NumPy scalars give the same bits, some 20 times faster
+    (the monomial fits run all 50 Newton steps: rounding keeps their steps above 1e-15).
+    Division by zero raises :class:`ZeroDivisionError` here (NumPy returns inf or nan):
+    the caller then redoes the polish with NumPy.
+    """
+    if isinstance(d1, np.poly1d):
+        return tuple(_horner([float(c) for c in d.coeffs]) for d in (d1, d2))
+    return tuple(_clenshaw(d) for d in (d1, d2))
+
+
+def _horner(coeffs: list[float]):
+    def value(x: float) -> float:
+        y = 0.0
+        for c in coeffs:
+            y = y * x + c
+        return y
+
+    return value
+
+
+def _clenshaw(series):
+    off, scl = (float(v) for v in series.mapparms())
+    c = [float(v) for v in series.coef]
+
+    def value(t: float) -> float:
+        x = off + scl * t
+        if len(c) == 1:
+            return c[0] + 0.0 * x
+        c0, c1 = c[-2], c[-1]
+        x2 = 2.0 * x
+        for i in range(3, len(c) + 1):
+            c0, c1 = c[-i] - c1, c0 + c1 * x2
+        return c0 + c1 * x
+
+    return value
 
 
 def predicted_rate(lo: float, hi: float, singular: float) -> float:

@@ -211,3 +211,21 @@ def test_maxima_html_shows_units_and_caps_rows():
     big = _synthetic_maxima(40, 40)
     page = maxima_html(big)
     assert page.count("<tr>") == HTML_MAX_ROWS + 2 and f"of {len(big)} rows" in page
+
+
+def test_save_figure_lays_out_once_and_draws_each_later_format_once(tmp_path):
+    """The first format solves the constrained layout (a layout pass, then the drawing);
+    the later ones reuse it, drawn once each: no engine is left to ask for a layout pass."""
+    import matplotlib.pyplot as plt
+
+    from arcmax.plots import save_figure
+
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot([0, 1], [0, 1])
+    ax.set_title("a title")
+    draws: list[int] = []
+    fig.canvas.mpl_connect("draw_event", lambda _event: draws.append(1))
+    save_figure(fig, [tmp_path / "a.png", tmp_path / "a.pdf", tmp_path / "b.png"])
+    assert fig.get_layout_engine() is None
+    assert len(draws) == 2 + 1 + 1
+    assert (tmp_path / "a.pdf").stat().st_size > 0

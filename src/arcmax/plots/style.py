@@ -89,8 +89,21 @@ def save_figure(fig: Figure, paths: Sequence[str | os.PathLike[str]]) -> None:
             fig.savefig(tmp, format=fmt, metadata=metadata)
         # The first save has laid the figure out; keep that layout for the other formats
         # rather than solving it again (a quarter of a plot job's time).
-        fig.set_layout_engine("none")
+        _drop_layout_engine(fig)
     plt.close(fig)
+
+
+def _drop_layout_engine(fig: Figure) -> None:
+    """Remove ``fig``'s layout engine, keeping the layout it last computed.
+
+    Not ``set_layout_engine("none")``: that leaves a placeholder engine, and
+    ``Figure.savefig`` draws a figure that has any engine twice, once without output to let
+    the engine run (the placeholder does nothing) and once for the file.  With no engine
+    the later formats are drawn once, to the same bytes.  ``set_layout_engine(None)``
+    removes the engine unless the rcParams ask for one, hence the context.
+    """
+    with plt.rc_context({"figure.autolayout": False, "figure.constrained_layout.use": False}):
+        fig.set_layout_engine(None)
 
 
 def colours_for(points: Sequence[GridPoint]) -> Mapping[GridPoint, Any]:

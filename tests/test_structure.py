@@ -90,3 +90,18 @@ def test_study_exports_what_it_lists() -> None:
     assert sorted(arcmax.study.__all__) == sorted(set(arcmax.study.__all__))
     for name in arcmax.study.__all__:
         assert hasattr(arcmax.study, name), name
+
+
+def test_importing_the_package_reads_no_metadata() -> None:
+    """``import arcmax`` defers ``__version__`` (``importlib.metadata``) to its first use."""
+    loaded = _loaded("import arcmax")
+    assert "importlib.metadata" not in loaded
+    assert _loaded("import arcmax; arcmax.__version__") >= {"importlib.metadata"}
+
+
+def test_plots_import_no_integrator_or_metadata() -> None:
+    """``import arcmax.plots`` loads no SciPy (only a path that needs integrating does, on
+    first use) and no ``importlib.metadata``: every plotting job pays for what it imports."""
+    loaded = _loaded("import arcmax.plots")
+    bad = {m for m in loaded if m.split(".")[0] == "scipy" or m == "importlib.metadata"}
+    assert not bad, sorted(bad)

@@ -3,19 +3,15 @@
 The public API is :func:`sweep` (flight quantities over launch angles), :func:`optimum` (the
 maximising angle), :func:`optima` (the same for many points at once) and :func:`trajectory`
 (sampled paths for figures).  They are imported on
-first use, so that ``import arcmax.core`` or ``arcmax.io`` stays light for pipeline jobs.
+first use, so that ``import arcmax.core`` or ``arcmax.io`` stays light for pipeline jobs; so is
+``__version__``, read from the installed package's metadata (``importlib.metadata`` alone
+costs a pipeline job ~0.06 s to import).
 """
 
 from __future__ import annotations
 
 from importlib import import_module
-from importlib.metadata import PackageNotFoundError, version
 from typing import TYPE_CHECKING, Any
-
-try:
-    __version__ = version("arcmax")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0.0.0+unknown"
 
 _LAZY = {
     "sweep": "arcmax.api",
@@ -50,7 +46,19 @@ __all__ = [
 ]
 
 
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("arcmax")
+    except PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "0.0.0+unknown"
+
+
 def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        value = globals()["__version__"] = _version()
+        return value
     if name in _LAZY:
         value = getattr(import_module(_LAZY[name]), name)
         globals()[name] = value

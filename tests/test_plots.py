@@ -229,3 +229,21 @@ def test_save_figure_lays_out_once_and_draws_each_later_format_once(tmp_path):
     assert fig.get_layout_engine() is None
     assert len(draws) == 2 + 1 + 1
     assert (tmp_path / "a.pdf").stat().st_size > 0
+
+
+def test_trajectory_frames_leave_arcmax_trajectory_the_function():
+    """Sampling the figures' paths imports :mod:`arcmax.trajectory`; the package's attribute
+    of that name stays the function (it was the module when the plots imported it first)."""
+    import subprocess
+    import sys
+
+    code = (
+        "from arcmax.plots import trajectory_frames\n"
+        "from arcmax.study import make_point\n"
+        "trajectory_frames([make_point('quadratic', 1.0, 1.0, None)], 1.0, [45.0], samples=5)\n"
+        "import arcmax\n"
+        "print(len(arcmax.trajectory('linear', [0.5], n=1.0, samples=3)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["3"]

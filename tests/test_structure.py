@@ -105,3 +105,15 @@ def test_plots_import_no_integrator_or_metadata() -> None:
     loaded = _loaded("import arcmax.plots")
     bad = {m for m in loaded if m.split(".")[0] == "scipy" or m == "importlib.metadata"}
     assert not bad, sorted(bad)
+
+
+def test_trajectory_job_loads_no_tables() -> None:
+    """The trajectory job (Figs. 2-4: sampling the paths and drawing them) loads no pandas or
+    pyarrow: its paths are arrays (``arcmax.plots.trajectories.Paths``)."""
+    loaded = _loaded(
+        "from arcmax.plots import trajectory_figures\n"
+        "from arcmax.study import make_point\n"
+        "trajectory_figures([make_point('linear', 1.0, 1.0, None)], 1.0, [30.0, 60.0])"
+    )
+    bad = {m for m in loaded if m.split(".")[0] in ("pandas", "pyarrow")}
+    assert not bad, sorted(bad)[:5]

@@ -10,14 +10,17 @@ that many steps.  Not a hot path: it serves plots.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
 
 from arcmax.engine import evaluate
 from arcmax.models import MODEL_TABLE
 from arcmax.params import LaunchProblem, check_angles, make_medium
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
 
 
 def _closed_form(
@@ -45,6 +48,8 @@ MAX_RHS_EVALUATIONS = 200_000
 def _integrated(
     medium: LaunchProblem, theta: float, t: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
+    from scipy.integrate import solve_ivp  # here: SciPy costs a job ~0.5 s to import
+
     n, g, p, v0 = medium.n, medium.g, medium.p, medium.v0
     calls = [0]
 
@@ -128,6 +133,46 @@ def trajectory(
         When a path needs more than :data:`MAX_RHS_EVALUATIONS` integration steps (extreme
         drag with ``p < 1``, e.g. ``beta = 1e6`` at ``p = 0.25``).
     """
+    import pandas as pd
+
+    theta, t, x, y = sample_paths(model, theta_rad, n=n, v0=v0, g=g, p=p, samples=samples)
+    angles = theta.repeat(t.shape[1])
+    return pd.DataFrame(
+        {
+            "theta_rad": angles,
+            "theta_deg": np.degrees(angles),
+            "t": t.ravel(),
+            "x": x.ravel(),
+            "y": y.ravel(),
+        }
+    )
+
+
+def sample_paths(
+    model: str,
+    theta_rad: ArrayLike,
+    *,
+    n: float = 0.0,
+    v0: float = 1.0,
+    g: float = 1.0,
+    p: float | None = None,
+    samples: int = 200,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The paths of :func:`trajectory` as arrays, without a table (and without pandas).
+
+    Returns
+    -------
+    theta : numpy.ndarray
+        The launch angles, radians, shape ``(k,)``.
+    t, x, y : numpy.ndarray
+        Times (s) and positions (m), shape ``(k, samples)``: row ``i`` is the path at
+        ``theta[i]``.
+
+    Raises
+    ------
+    ValueError, RuntimeError
+        As :func:`trajectory`.
+    """
     medium = make_medium(model, n=n, v0=v0, g=g, p=p)
     theta = check_angles(theta_rad)
     if (
@@ -137,13 +182,11 @@ def trajectory(
     ):
         raise ValueError(f"samples must be an integer in [2, {MAX_SAMPLES}], got {samples!r}")
     flight = evaluate(medium, theta)["flight_time"]
-    frames = []
-    for th, tf in zip(theta, flight, strict=True):
-        t = np.linspace(0.0, tf, samples)
-        closed = MODEL_TABLE[medium.model].exponent in CLOSED_FORM_EXPONENTS
-        x, y = (_closed_form if closed else _integrated)(medium, float(th), t)
-        y[-1] = 0.0  # the landing point, exactly
-        frames.append(
-            pd.DataFrame({"theta_rad": th, "theta_deg": np.degrees(th), "t": t, "x": x, "y": y})
-        )
-    return pd.concat(frames, ignore_index=True)
+    closed = MODEL_TABLE[medium.model].exponent in CLOSED_FORM_EXPONENTS
+    t = np.empty((theta.size, samples))
+    x, y = np.empty_like(t), np.empty_like(t)
+    for i, (th, tf) in enumerate(zip(theta, flight, strict=True)):
+        t[i] = np.linspace(0.0, tf, samples)
+        x[i], y[i] = (_closed_form if closed else _integrated)(medium, float(th), t[i])
+        y[i, -1] = 0.0  # the landing point, exactly
+    return theta, t, x, y

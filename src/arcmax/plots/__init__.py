@@ -19,56 +19,122 @@ Each ``figure_*`` function takes tables and returns a :class:`matplotlib.figure.
 Importing this package selects Matplotlib's Agg backend (before any of its modules imports
 ``pyplot``) and applies the style of :data:`RC_PARAMS` to Matplotlib's global settings
 (:mod:`arcmax.plots.style` says why at import).  Only plotting jobs and the findings import
-it.  The names below are re-exported so that ``from arcmax.plots import X`` keeps working.
+it.  The names below are re-exported so that ``from arcmax.plots import X`` keeps working;
+each is imported from its module on first use, so that a job loads only the modules it uses
+(the trajectory job no pandas, none of them SciPy).  :mod:`~arcmax.plots.style` is imported
+with the package, for its settings.
 """
+
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 
 matplotlib.use("Agg")
 
-from arcmax.plots.arc_lengths import (
-    figure_arc_length,
-    figure_arc_length_together,
-    figure_fits,
-    format_length,
-    length_unit,
-)
-from arcmax.plots.jobs import arc_length_figures, save_all, summary_figures, trajectory_figures
-from arcmax.plots.labels import fixed_stem, medium_name, point_caption
-from arcmax.plots.reference import (
-    THETA_RANGE_VACUUM_DEG,
-    THETA_VACUUM_DEG,
-    reference_theta_max,
-)
-from arcmax.plots.style import (
-    MAX_COLUMNS,
-    MAX_CURVES,
-    MODEL_COLOURS,
-    PDF_METADATA,
-    PNG_METADATA,
-    RASTERIZE_ABOVE,
-    RC_PARAMS,
-    V0_MARKERS,
-    colours_for,
-    model_colour,
-    save_figure,
-)
-from arcmax.plots.summary import (
-    RANGE_COLUMNS,
-    SUMMARY_FIGURES,
-    figure_arc_vs_range,
-    figure_placeholder,
-    figure_theta_max_map,
-    figure_theta_max_vs_beta,
-    figure_theta_max_vs_exponent,
-    map_applicable,
-)
-from arcmax.plots.tables import HTML_MAX_ROWS, column_unit, maxima_html
-from arcmax.plots.trajectories import (
-    figure_trajectories,
-    figure_trajectories_side_by_side,
-    trajectory_frames,
-)
+import arcmax.plots.style  # noqa: F401  (Matplotlib's settings, at import)
+
+#: The module of each name re-exported here.
+_LAZY = {
+    "figure_arc_length": "arcmax.plots.arc_lengths",
+    "figure_arc_length_together": "arcmax.plots.arc_lengths",
+    "figure_fits": "arcmax.plots.arc_lengths",
+    "format_length": "arcmax.plots.arc_lengths",
+    "length_unit": "arcmax.plots.arc_lengths",
+    "arc_length_figures": "arcmax.plots.jobs",
+    "save_all": "arcmax.plots.jobs",
+    "summary_figures": "arcmax.plots.jobs",
+    "trajectory_figures": "arcmax.plots.jobs",
+    "fixed_stem": "arcmax.plots.labels",
+    "medium_name": "arcmax.plots.labels",
+    "point_caption": "arcmax.plots.labels",
+    "THETA_RANGE_VACUUM_DEG": "arcmax.plots.reference",
+    "THETA_VACUUM_DEG": "arcmax.plots.reference",
+    "reference_theta_max": "arcmax.plots.reference",
+    "MAX_COLUMNS": "arcmax.plots.style",
+    "MAX_CURVES": "arcmax.plots.style",
+    "MODEL_COLOURS": "arcmax.plots.style",
+    "PDF_METADATA": "arcmax.plots.style",
+    "PNG_METADATA": "arcmax.plots.style",
+    "RASTERIZE_ABOVE": "arcmax.plots.style",
+    "RC_PARAMS": "arcmax.plots.style",
+    "V0_MARKERS": "arcmax.plots.style",
+    "colours_for": "arcmax.plots.style",
+    "model_colour": "arcmax.plots.style",
+    "save_figure": "arcmax.plots.style",
+    "RANGE_COLUMNS": "arcmax.plots.summary",
+    "SUMMARY_FIGURES": "arcmax.plots.summary",
+    "figure_arc_vs_range": "arcmax.plots.summary",
+    "figure_placeholder": "arcmax.plots.summary",
+    "figure_theta_max_map": "arcmax.plots.summary",
+    "figure_theta_max_vs_beta": "arcmax.plots.summary",
+    "figure_theta_max_vs_exponent": "arcmax.plots.summary",
+    "map_applicable": "arcmax.plots.summary",
+    "HTML_MAX_ROWS": "arcmax.plots.tables",
+    "column_unit": "arcmax.plots.tables",
+    "maxima_html": "arcmax.plots.tables",
+    "figure_trajectories": "arcmax.plots.trajectories",
+    "figure_trajectories_side_by_side": "arcmax.plots.trajectories",
+    "trajectory_frames": "arcmax.plots.trajectories",
+}
+
+if TYPE_CHECKING:  # pragma: no cover
+    from arcmax.plots.arc_lengths import (
+        figure_arc_length,
+        figure_arc_length_together,
+        figure_fits,
+        format_length,
+        length_unit,
+    )
+    from arcmax.plots.jobs import (
+        arc_length_figures,
+        save_all,
+        summary_figures,
+        trajectory_figures,
+    )
+    from arcmax.plots.labels import (
+        fixed_stem,
+        medium_name,
+        point_caption,
+    )
+    from arcmax.plots.reference import (
+        THETA_RANGE_VACUUM_DEG,
+        THETA_VACUUM_DEG,
+        reference_theta_max,
+    )
+    from arcmax.plots.style import (
+        MAX_COLUMNS,
+        MAX_CURVES,
+        MODEL_COLOURS,
+        PDF_METADATA,
+        PNG_METADATA,
+        RASTERIZE_ABOVE,
+        RC_PARAMS,
+        V0_MARKERS,
+        colours_for,
+        model_colour,
+        save_figure,
+    )
+    from arcmax.plots.summary import (
+        RANGE_COLUMNS,
+        SUMMARY_FIGURES,
+        figure_arc_vs_range,
+        figure_placeholder,
+        figure_theta_max_map,
+        figure_theta_max_vs_beta,
+        figure_theta_max_vs_exponent,
+        map_applicable,
+    )
+    from arcmax.plots.tables import (
+        HTML_MAX_ROWS,
+        column_unit,
+        maxima_html,
+    )
+    from arcmax.plots.trajectories import (
+        figure_trajectories,
+        figure_trajectories_side_by_side,
+        trajectory_frames,
+    )
 
 __all__ = [
     "HTML_MAX_ROWS",
@@ -112,3 +178,15 @@ __all__ = [
     "trajectory_figures",
     "trajectory_frames",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'arcmax.plots' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

@@ -3,7 +3,9 @@ outputs: what the workflow's scripts call (``workflow/scripts/plot_*.py``).
 
 :func:`trajectory_figures` (Figs. 2-4), :func:`arc_length_figures` (Figs. 5-7 and the fits
 of Fig. 9, which it computes) and :func:`summary_figures` (Figs. 8, 10-12) each return
-``(stem, figure)`` pairs; :func:`save_all` writes each to the outputs of its stem.
+``(stem, figure)`` pairs; :func:`save_all` writes each to the outputs of its stem.  Each
+imports the figure modules it draws with when called, so that a job loads only its own (the
+trajectory job no pandas).
 """
 
 from __future__ import annotations
@@ -11,21 +13,16 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
 from matplotlib.figure import Figure
 
-from arcmax.plots.arc_lengths import figure_arc_length, figure_arc_length_together, figure_fits
 from arcmax.plots.labels import fixed_stem
 from arcmax.plots.style import colours_for, save_figure
-from arcmax.plots.summary import NOT_APPLICABLE, SUMMARY_FIGURES, figure_placeholder
-from arcmax.plots.trajectories import (
-    figure_trajectories,
-    figure_trajectories_side_by_side,
-    trajectory_frames,
-)
 from arcmax.study import GridPoint
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
 
 
 def save_all(
@@ -52,6 +49,11 @@ def trajectory_figures(
     media: Sequence[GridPoint], g: float, angles_deg: Sequence[float]
 ) -> list[tuple[str, Figure]]:
     """Figs. 2, 3 (one per medium) and 4 (side by side), with their file stems."""
+    from arcmax.plots.trajectories import (
+        figure_trajectories,
+        figure_trajectories_side_by_side,
+        trajectory_frames,
+    )
     from arcmax.study import trajectory_figure_stem
 
     if not media:
@@ -76,6 +78,11 @@ def arc_length_figures(
 ) -> list[tuple[str, Figure]]:
     """Figs. 5, 6 (one per medium), 7 (together) and 9 (fits), with their file stems."""
     from arcmax.fit import fit_polynomial
+    from arcmax.plots.arc_lengths import (
+        figure_arc_length,
+        figure_arc_length_together,
+        figure_fits,
+    )
     from arcmax.study import arc_length_figure_stem
 
     if not media:
@@ -121,6 +128,8 @@ def summary_figures(
         For an unknown stem.  A stem asked for that the table cannot support (Fig. 11 with
         fewer than 3 distinct p or beta) gives a placeholder figure saying why, and a log line.
     """
+    from arcmax.plots.summary import NOT_APPLICABLE, SUMMARY_FIGURES, figure_placeholder
+
     if stems is None:
         chosen = [s for s, (_, ok) in SUMMARY_FIGURES.items() if ok(maxima)]
     else:

@@ -1,14 +1,18 @@
 """Trajectories in each medium against vacuum: the paper's Figures 2 and 3 (one per medium,
-power-law media alike) and Figure 4 (side by side), and the sampled paths they draw."""
+power-law media alike) and Figure 4 (side by side), and the sampled paths they draw.
+
+The paths are :class:`Paths`, long-format arrays; the figures take those or the tables of
+:func:`arcmax.trajectory`.  The trajectory job (:func:`trajectory_frames` and these figures)
+imports no pandas.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
@@ -17,16 +21,50 @@ from arcmax.plots.labels import fixed_stem, medium_name, point_caption, set_titl
 from arcmax.plots.style import MODEL_COLOURS, grid_shape
 from arcmax.study import GridPoint
 
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd
+
+
+class Paths(NamedTuple):
+    """Sampled paths in long format, one sample per element (as the columns of the same
+    names of :func:`arcmax.trajectory`): launch angle in degrees, ``x`` and ``y`` in metres."""
+
+    theta_deg: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+
+
+def as_paths(frame: Paths | pd.DataFrame) -> Paths:
+    """``frame`` as :class:`Paths`: a table of :func:`arcmax.trajectory` is converted."""
+    if isinstance(frame, Paths):
+        return frame
+    return Paths(*(np.asarray(frame[c], dtype=float) for c in ("theta_deg", "x", "y")))
+
+
+def _by_angle(paths: Paths) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """``(theta_deg, x, y)`` of each launch angle, in increasing angle, samples in order."""
+    out = []
+    for theta in np.unique(paths.theta_deg):
+        rows = paths.theta_deg == theta
+        out.append((theta, paths.x[rows], paths.y[rows]))
+    return out
+
+
+def _max(values: np.ndarray) -> float:
+    """The largest value that is not NaN (NaN if there is none)."""
+    values = values[~np.isnan(values)]
+    return float(values.max()) if values.size else float("nan")
+
 
 def _draw_trajectories(
-    ax: Any, medium: pd.DataFrame, vacuum: pd.DataFrame, point: GridPoint, colour: Any
+    ax: Any, medium: Paths, vacuum: Paths, point: GridPoint, colour: Any
 ) -> None:
-    for theta, path in vacuum.groupby("theta_deg", sort=True):
-        ax.plot(path["x"], path["y"], "--", color=MODEL_COLOURS["vacuum"], lw=1.0)
-        top = path.loc[path["y"].idxmax()]
+    for theta, x, y in _by_angle(vacuum):
+        ax.plot(x, y, "--", color=MODEL_COLOURS["vacuum"], lw=1.0)
+        top = int(np.argmax(y))
         ax.annotate(
             f"{theta:g}°",
-            (top["x"], top["y"]),
+            (x[top], y[top]),
             xytext=(0, 3),
             textcoords="offset points",
             ha="center",
@@ -34,13 +72,13 @@ def _draw_trajectories(
             fontsize=8,
             color=MODEL_COLOURS["vacuum"],
         )
-    for _, path in medium.groupby("theta_deg", sort=True):
-        ax.plot(path["x"], path["y"], "-", color=colour, lw=1.6)
+    for _, x, y in _by_angle(medium):
+        ax.plot(x, y, "-", color=colour, lw=1.6)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlim(left=0)
-    ax.set_ylim(0, 1.12 * max(float(vacuum["y"].max()), float(medium["y"].max())))
+    ax.set_ylim(0, 1.12 * max(_max(vacuum.y), _max(medium.y)))
     ax.legend(
         handles=[
             Line2D([], [], ls="--", color=MODEL_COLOURS["vacuum"], label="vacuum"),
@@ -51,8 +89,8 @@ def _draw_trajectories(
 
 
 def figure_trajectories(
-    medium: pd.DataFrame,
-    vacuum: pd.DataFrame,
+    medium: Paths | pd.DataFrame,
+    vacuum: Paths | pd.DataFrame,
     point: GridPoint,
     g: float,
     stem: str,
@@ -62,8 +100,9 @@ def figure_trajectories(
 
     Parameters
     ----------
-    medium, vacuum : pandas.DataFrame
-        Long-format paths of :func:`arcmax.trajectory` (``theta_deg``, ``x``, ``y``).
+    medium, vacuum : Paths or pandas.DataFrame
+        Long-format paths (:func:`trajectory_frames`, or the tables of
+        :func:`arcmax.trajectory`: ``theta_deg``, ``x``, ``y``).
     point : GridPoint
         The medium.
     g : float
@@ -74,19 +113,25 @@ def figure_trajectories(
         Defaults to the model's colour.
     """
     fig, ax = plt.subplots(figsize=(6.4, 4.4), layout="constrained")
-    _draw_trajectories(ax, medium, vacuum, point, colour or MODEL_COLOURS[point.model])
+    _draw_trajectories(
+        ax, as_paths(medium), as_paths(vacuum), point, colour or MODEL_COLOURS[point.model]
+    )
     set_title(fig, stem, f"{point_caption(point, g)}; launch angles labelled", axes=ax)
     return fig
 
 
 def figure_trajectories_side_by_side(
-    media: Sequence[tuple[GridPoint, pd.DataFrame, Any]], vacuum: pd.DataFrame, g: float
+    media: Sequence[tuple[GridPoint, Paths | pd.DataFrame, Any]],
+    vacuum: Paths | pd.DataFrame,
+    g: float,
 ) -> Figure:
     """Fig. 4: one panel per medium, each against vacuum, on shared axes (<= 3 a row)."""
+    vacuum = as_paths(vacuum)
+    media = [(point, as_paths(frame), colour) for point, frame, colour in media]
     rows, cols = grid_shape(len(media))
     frames = [vacuum, *(frame for _, frame, _ in media)]
-    ymax = 1.12 * max(float(f["y"].max()) for f in frames)
-    xmax = max(float(f["x"].max()) for f in frames)
+    ymax = 1.12 * max(_max(f.y) for f in frames)
+    xmax = max(_max(f.x) for f in frames)
     aspect = min(max(ymax / xmax, 0.3), 1.5) if xmax > 0 else 0.75  # equal axes: panel shape
     width = max(4.4 * cols, 6.0)
     panel = (width / cols - 0.75) * aspect  # an equal-aspect panel's height, inches
@@ -117,23 +162,30 @@ def figure_trajectories_side_by_side(
 
 def trajectory_frames(
     points: Sequence[GridPoint], g: float, angles_deg: Sequence[float], samples: int = 200
-) -> tuple[pd.DataFrame, dict[GridPoint, pd.DataFrame]]:
+) -> tuple[Paths, dict[GridPoint, Paths]]:
     """Sampled paths at ``angles_deg`` in vacuum and in each medium of ``points``."""
+    import arcmax
     from arcmax.study import make_point
-    from arcmax.trajectory import trajectory
 
-    theta = np.radians(np.asarray(angles_deg, dtype=float))
+    # arcmax.trajectory first, through arcmax's lazy names: importing the module of the same
+    # name first would leave the module, not the function, as the package's attribute.
+    arcmax.trajectory  # noqa: B018
+    from arcmax.trajectory import sample_paths
+
+    angles = np.asarray(angles_deg, dtype=float)
+    theta = np.radians(angles)
     v0 = points[0].v0 if points else 1.0
     vacuum_point = make_point("vacuum", 0.0, v0, None)
-    vacuum = trajectory(theta_rad=theta, samples=samples, **vacuum_point.engine_kwargs(g))
-    vacuum["theta_deg"] = np.asarray(angles_deg, dtype=float).repeat(samples)
+    _, _, x, y = sample_paths(theta_rad=theta, samples=samples, **vacuum_point.engine_kwargs(g))
+    vacuum = Paths(angles.repeat(samples), x.ravel(), y.ravel())
     media = {}
     for pt in points:
         try:
-            frame = trajectory(theta_rad=theta, samples=samples, **pt.engine_kwargs(g))
+            _, _, x, y = sample_paths(theta_rad=theta, samples=samples, **pt.engine_kwargs(g))
+            media[pt] = Paths(angles.repeat(samples), x.ravel(), y.ravel())
         except RuntimeError as err:  # a path too stiff to sample: drawn empty, and said
             print(f"arcmax: warning: trajectories of {pt.partition} not drawn: {err}")
-            frame = vacuum.assign(x=np.nan, y=np.nan)
-        frame["theta_deg"] = np.asarray(angles_deg, dtype=float).repeat(samples)
-        media[pt] = frame
+            media[pt] = vacuum._replace(
+                x=np.full_like(vacuum.x, np.nan), y=np.full_like(vacuum.y, np.nan)
+            )
     return vacuum, media

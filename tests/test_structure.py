@@ -117,3 +117,11 @@ def test_trajectory_job_loads_no_tables() -> None:
     )
     bad = {m for m in loaded if m.split(".")[0] in ("pandas", "pyarrow")}
     assert not bad, sorted(bad)[:5]
+
+
+def test_engine_imports_no_scipy() -> None:
+    """Importing the engine and the API loads no SciPy: the modules that need it (Lambert W of
+    the linear flight time, the vertical throw's quadratures) import it when they compute,
+    so a job that reads tables (the arc-length figures) does not pay for it."""
+    loaded = _loaded("import arcmax.engine, arcmax.core, arcmax.api, arcmax.data.shards")
+    assert not {m for m in loaded if m.split(".")[0] == "scipy"}

@@ -40,7 +40,6 @@ DOP853 reference, mpmath and the hodograph quadrature in the tests).
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import lambertw
 
 from arcmax.core.flight import Flight
 
@@ -99,6 +98,10 @@ def flight_time(s: np.ndarray, beta: float) -> np.ndarray:
         ``T`` in units of ``v0/g``: ``u = beta T`` solves ``u q(u) = beta s / (1 + beta s)``,
         started from Lambert W and polished by Newton to a relative error of a few ulps.
     """
+    # Here, not at import: scipy.special costs ~0.2 s, and a job that imports the engine
+    # without computing a linear flight (a plotting job reading tables) need not pay it.
+    from scipy.special import lambertw
+
     a = 1.0 + beta * s
     target = beta * s / a
     guess = np.real(a + lambertw(-a * np.exp(-a), 0))

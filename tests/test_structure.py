@@ -107,15 +107,18 @@ def test_plots_import_no_integrator_or_metadata() -> None:
     assert not bad, sorted(bad)
 
 
-def test_trajectory_job_loads_no_tables() -> None:
+def test_trajectory_job_loads_no_tables_or_integrator() -> None:
     """The trajectory job (Figs. 2-4: sampling the paths and drawing them) loads no pandas or
-    pyarrow: its paths are arrays (``arcmax.plots.trajectories.Paths``)."""
+    pyarrow, its paths being arrays (``arcmax.plots.trajectories.Paths``), and, for media
+    that are not stiff, no ``scipy.integrate`` (their paths are Runge-Kutta's)."""
     loaded = _loaded(
         "from arcmax.plots import trajectory_figures\n"
         "from arcmax.study import make_point\n"
-        "trajectory_figures([make_point('linear', 1.0, 1.0, None)], 1.0, [30.0, 60.0])"
+        "media = [make_point('linear', 1.0, 1.0, None), make_point('quadratic', 1.0, 1.0, None)]\n"
+        "trajectory_figures(media, 1.0, [30.0, 48.0, 66.0, 84.0])"
     )
     bad = {m for m in loaded if m.split(".")[0] in ("pandas", "pyarrow")}
+    bad |= {m for m in loaded if m.startswith("scipy.integrate")}
     assert not bad, sorted(bad)[:5]
 
 

@@ -1,15 +1,22 @@
 """Sampled trajectories ``x(t), y(t)`` for figures.
 
-Vacuum and linear drag use their closed forms; other media integrate the equations of motion
-with Radau (implicit, ``rtol=1e-10``, analytic Jacobian) and its dense output.  An implicit
-method because the fall at terminal speed is stiff: the speed relaxes at the rate
-``p beta v_t^(p-1)`` (``v_t = beta^(-1/p)``, units ``v0 = g = 1``), which for ``p < 1`` under
-strong drag is millions of times the inverse flight time, and an explicit method then takes
-that many steps.  Not a hot path: it serves plots.
+Vacuum and linear drag use their closed forms.  Other media integrate the equations of motion:
+first with the classical Runge-Kutta method on steps that divide every sampling interval into
+``m = 1, 2, 4, ...`` equal parts (:func:`_runge_kutta`), accepted once doubling ``m`` changes
+no sample by more than :data:`RK_TOLERANCE` of the path's extent, the changes shrinking at
+the method's fourth order (Richardson: the error of the finer run is then about a fifteenth of
+the change, below that of the Radau run it replaces, ``rtol = 1e-10``), or by no more than
+rounding (:data:`RK_ROUNDING`); a few milliseconds a path, and no SciPy.  Otherwise (stiff
+paths, where the changes do not shrink so) with Radau (implicit, ``rtol=1e-10``, analytic
+Jacobian) and its dense output.  An implicit method because the fall at terminal speed is
+stiff: the speed relaxes at the rate ``p beta v_t^(p-1)`` (``v_t = beta^(-1/p)``, units
+``v0 = g = 1``), which for ``p < 1`` under strong drag is millions of times the inverse flight
+time, and an explicit method then takes that many steps.  Not a hot path: it serves plots.
 """
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -45,9 +52,83 @@ MAX_SAMPLES = 100_000
 MAX_RHS_EVALUATIONS = 200_000
 
 
+#: Largest change of any sample, relative to the path's extent, when the Runge-Kutta steps
+#: are halved, for the finer run to be accepted (its error is then about a fifteenth of it).
+RK_TOLERANCE = 1e-11
+#: A change this small (relative to the extent) is rounding: the two runs agree, and are
+#: accepted without waiting for the fourth-order drop, which rounding hides.
+RK_ROUNDING = 1e-13
+#: Most Runge-Kutta steps per sampling interval before the path is left to Radau.
+RK_MAX_SPLIT = 64
+
+
 def _integrated(
     medium: LaunchProblem, theta: float, t: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
+    """The path at times ``t``: Runge-Kutta where it converges as it should, else Radau."""
+    coarse = None
+    change = math.inf
+    split = 1
+    while split <= RK_MAX_SPLIT:
+        try:
+            fine = _runge_kutta(medium, theta, t, split)
+        except (OverflowError, ZeroDivisionError):  # a speed's power beyond floats: stiff
+            break
+        if not all(np.isfinite(a).all() for a in fine):
+            break
+        if coarse is not None:
+            extent = max(np.ptp(fine[0]), np.ptp(fine[1]))
+            previous = change
+            change = max(float(np.abs(f - c).max()) for f, c in zip(fine, coarse, strict=True))
+            if change <= RK_ROUNDING * extent or (
+                change <= RK_TOLERANCE * extent and change <= previous / 8.0 < math.inf
+            ):
+                return fine  # agreeing to rounding, or converging at fourth order and small
+            if split >= 8 and not change <= previous / 8.0:
+                break  # not converging as a fourth-order method does: stiff
+        coarse = fine
+        split *= 2
+    return _radau(medium, theta, t)
+
+
+def _runge_kutta(
+    medium: LaunchProblem, theta: float, t: np.ndarray, split: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Classical fourth-order Runge-Kutta, ``split`` equal steps per interval of ``t``."""
+    n, g, q = medium.n, medium.g, medium.p - 1.0
+    x = y = 0.0
+    u, w = medium.v0 * math.cos(theta), medium.v0 * math.sin(theta)
+    xs, ys = [0.0], [0.0]
+    hypot = math.hypot
+    for k in range(len(t) - 1):
+        h = (float(t[k + 1]) - float(t[k])) / split
+        for _ in range(split):
+            s = hypot(u, w)
+            d = n * s**q if s > 0.0 else 0.0
+            a1, b1 = -d * u, -g - d * w
+            u2, w2 = u + 0.5 * h * a1, w + 0.5 * h * b1
+            s = hypot(u2, w2)
+            d = n * s**q if s > 0.0 else 0.0
+            a2, b2 = -d * u2, -g - d * w2
+            u3, w3 = u + 0.5 * h * a2, w + 0.5 * h * b2
+            s = hypot(u3, w3)
+            d = n * s**q if s > 0.0 else 0.0
+            a3, b3 = -d * u3, -g - d * w3
+            u4, w4 = u + h * a3, w + h * b3
+            s = hypot(u4, w4)
+            d = n * s**q if s > 0.0 else 0.0
+            a4, b4 = -d * u4, -g - d * w4
+            x += h / 6.0 * (u + 2.0 * u2 + 2.0 * u3 + u4)
+            y += h / 6.0 * (w + 2.0 * w2 + 2.0 * w3 + w4)
+            u += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+            w += h / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+        xs.append(x)
+        ys.append(y)
+    return np.array(xs), np.array(ys)
+
+
+def _radau(medium: LaunchProblem, theta: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The path at times ``t`` by Radau and its dense output (stiff paths)."""
     from scipy.integrate import solve_ivp  # here: SciPy costs a job ~0.5 s to import
 
     n, g, p, v0 = medium.n, medium.g, medium.p, medium.v0

@@ -1,0 +1,83 @@
+"""The sampled paths of Figs. 2-4 (:mod:`arcmax.trajectory`): the Runge-Kutta paths agree with
+the Radau paths they replace, and stiff paths still go to Radau."""
+
+from __future__ import annotations
+
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+import arcmax
+from arcmax.engine import evaluate
+from arcmax.params import make_medium
+
+# The module of arcmax.trajectory, the function: resolve the function first, or importing the
+# module of the same name would leave the package's attribute the module for later tests.
+arcmax.trajectory  # noqa: B018
+traj = importlib.import_module("arcmax.trajectory")
+
+#: The media of the paper's and the survey's trajectory figures (n = 1, v0 = 1) and weak drag.
+MEDIA = [
+    ("quadratic", 1.0, None, 1.0),
+    ("power", 1.0, 0.5, 1.0),
+    ("power", 1.0, 1.5, 1.0),
+    ("power", 1.0, 3.0, 1.0),
+    ("power", 0.01, 0.5, 0.5),
+    ("quadratic", 0.01, None, 0.5),
+    ("quadratic", 0.3, None, 2.0),
+]
+
+
+def _times(medium, theta: float, samples: int = 200) -> np.ndarray:
+    return np.linspace(0.0, evaluate(medium, np.array([theta]))["flight_time"][0], samples)
+
+
+@pytest.mark.parametrize(("model", "n", "p", "v0"), MEDIA)
+def test_runge_kutta_paths_match_radau_far_below_a_pixel(model, n, p, v0, monkeypatch) -> None:
+    """At the figures' angles the explicit method is accepted and its samples lie within
+    1e-10 of the path's extent of Radau's (rtol 1e-10); a pixel of the figures is ~1e-3."""
+    medium = make_medium(model, n=n, v0=v0, g=1.0, p=p)
+    for deg in (30.0, 48.0, 66.0, 84.0):
+        theta = math.radians(deg)
+        t = _times(medium, theta)
+        expected = traj._radau(medium, theta, t)
+        monkeypatch.setattr(traj, "_radau", _no_radau)
+        got = traj._integrated(medium, theta, t)
+        monkeypatch.undo()
+        extent = max(np.ptp(expected[0]), np.ptp(expected[1]))
+        for a, b in zip(got, expected, strict=True):
+            assert np.abs(a - b).max() <= 1e-10 * extent, (model, p, deg)
+
+
+def _no_radau(*_args):
+    raise AssertionError("the path went to Radau")
+
+
+@pytest.mark.parametrize(("n", "p", "v0"), [(10.0, 0.25, 1.0), (100.0, 0.5, 2.0)])
+def test_stiff_paths_go_to_radau(n, p, v0, monkeypatch) -> None:
+    """Strong drag with p < 1: the explicit steps do not converge at fourth order, and the
+    path is integrated by Radau instead."""
+    medium = make_medium("power", n=n, v0=v0, g=1.0, p=p)
+    theta = math.radians(48.0)
+    t = _times(medium, theta)
+    calls = []
+    radau = traj._radau
+    monkeypatch.setattr(traj, "_radau", lambda *a: calls.append(1) or radau(*a))
+    x, y = traj._integrated(medium, theta, t)
+    assert calls == [1]
+    assert np.isfinite(x).all() and np.isfinite(y).all()
+
+
+def test_sample_paths_are_the_table_of_trajectory() -> None:
+    """``trajectory`` is ``sample_paths`` as a long table, row by row."""
+    theta = np.radians([30.0, 66.0])
+    frame = traj.trajectory("quadratic", theta, n=1.0, samples=7)
+    angles, t, x, y = traj.sample_paths("quadratic", theta, n=1.0, samples=7)
+    assert list(frame.columns) == ["theta_rad", "theta_deg", "t", "x", "y"]
+    np.testing.assert_array_equal(frame["theta_rad"], angles.repeat(7))
+    np.testing.assert_array_equal(frame["theta_deg"], np.degrees(angles.repeat(7)))
+    for name, values in (("t", t), ("x", x), ("y", y)):
+        np.testing.assert_array_equal(frame[name], values.ravel())
+    assert (y[:, -1] == 0.0).all()

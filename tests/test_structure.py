@@ -110,3 +110,41 @@ def test_jobs_that_need_no_special_functions_load_no_scipy() -> None:
         "compute_shard('linear', '0000', [make_point('linear', 0.5, 1.0, None)], 1.0, [20.0])"
     )
     assert "scipy.special" in loaded
+
+
+def test_importing_the_package_reads_no_metadata() -> None:
+    """``import arcmax`` defers ``__version__`` (``importlib.metadata``) to its first use."""
+    loaded = _loaded("import arcmax")
+    assert "importlib.metadata" not in loaded
+    assert _loaded("import arcmax; arcmax.__version__") >= {"importlib.metadata"}
+
+
+def test_plots_import_no_integrator_or_metadata() -> None:
+    """``import arcmax.plots`` loads no SciPy (only a path that needs integrating does, on
+    first use) and no ``importlib.metadata``: every plotting job pays for what it imports."""
+    loaded = _loaded("import arcmax.plots")
+    bad = {m for m in loaded if m.split(".")[0] == "scipy" or m == "importlib.metadata"}
+    assert not bad, sorted(bad)
+
+
+def test_trajectory_job_loads_no_tables_or_integrator() -> None:
+    """The trajectory job (Figs. 2-4: sampling the paths and drawing them) loads no pandas or
+    pyarrow, its paths being arrays (``arcmax.plots.trajectories.Paths``), and, for media
+    that are not stiff, no ``scipy.integrate`` (their paths are Runge-Kutta's)."""
+    loaded = _loaded(
+        "from arcmax.plots import trajectory_figures\n"
+        "from arcmax.study import make_point\n"
+        "media = [make_point('linear', 1.0, 1.0, None), make_point('quadratic', 1.0, 1.0, None)]\n"
+        "trajectory_figures(media, 1.0, [30.0, 48.0, 66.0, 84.0])"
+    )
+    bad = {m for m in loaded if m.split(".")[0] in ("pandas", "pyarrow")}
+    bad |= {m for m in loaded if m.startswith("scipy.integrate")}
+    assert not bad, sorted(bad)[:5]
+
+
+def test_engine_imports_no_scipy() -> None:
+    """Importing the engine and the API loads no SciPy: the modules that need it (Lambert W of
+    the linear flight time, the vertical throw's quadratures) import it when they compute,
+    so a job that reads tables (the arc-length figures) does not pay for it."""
+    loaded = _loaded("import arcmax.engine, arcmax.core, arcmax.api, arcmax.data.shards")
+    assert not {m for m in loaded if m.split(".")[0] == "scipy"}

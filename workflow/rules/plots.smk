@@ -6,7 +6,7 @@ rule plot_trajectories:
         "logs/{study}/plot_trajectories.log",
     benchmark:
         "logs/{study}/plot_trajectories.benchmark.tsv"
-    priority: 1
+    priority: 0
     conda:
         "../envs/arcmax.yaml"
     threads: 1
@@ -32,7 +32,7 @@ rule plot_arc_lengths:
         "logs/{study}/plot_arc_lengths.log",
     benchmark:
         "logs/{study}/plot_arc_lengths.benchmark.tsv"
-    priority: 1
+    priority: 2
     conda:
         "../envs/arcmax.yaml"
     threads: 1

@@ -66,7 +66,7 @@ def keep_freed_memory() -> bool:
     faults and page zeroing in the kernel.  With blocks up to :data:`MMAP_THRESHOLD_BYTES`
     served from the heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a
     500-point, 180-angle power-law shard took 15,000 page faults instead of 60,000-80,000,
-    and its kernel time fell from 0.15-0.5 s to under 0.1 s, with the same peak memory
+    and its kernel time fell from 0.15-0.5 s to 0.04-0.1 s, with the same peak memory
     (257 MB against 254 MB).
 
     Returns ``True`` where it took effect (glibc, through ``ctypes``) and ``False``

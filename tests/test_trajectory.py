@@ -1,4 +1,4 @@
-"""The sampled paths of Figs. 2-4 (:mod:`arcmax.trajectory`): the Runge-Kutta paths agree with
+"""The sampled paths of Figs. 2-4 (:mod:`arcmax.paths`): the Runge-Kutta paths agree with
 the Radau paths they replace, and stiff paths still go to Radau."""
 
 from __future__ import annotations
@@ -9,14 +9,10 @@ import math
 import numpy as np
 import pytest
 
-import arcmax
 from arcmax.engine import evaluate
 from arcmax.params import make_medium
 
-# The module of arcmax.trajectory, the function: resolve the function first, or importing the
-# module of the same name would leave the package's attribute the module for later tests.
-arcmax.trajectory  # noqa: B018
-traj = importlib.import_module("arcmax.trajectory")
+traj = importlib.import_module("arcmax.paths")
 
 #: The media of the paper's and the survey's trajectory figures (n = 1, v0 = 1) and weak drag.
 MEDIA = [
@@ -81,3 +77,30 @@ def test_sample_paths_are_the_table_of_trajectory() -> None:
     for name, values in (("t", t), ("x", x), ("y", y)):
         np.testing.assert_array_equal(frame[name], values.ravel())
     assert (y[:, -1] == 0.0).all()
+
+
+def test_paths_of_many_samples_go_to_radau_without_runge_kutta(monkeypatch) -> None:
+    """More samples than RK_MAX_STEPS can check by halving: Radau at once (a 100,000-sample
+    path under strong drag once cost ~12 s of Runge-Kutta runs before reaching Radau); fewer
+    samples of the same path still take the explicit method."""
+    medium = make_medium("power", n=1e6, v0=1.0, g=1.0, p=4.0)
+    theta = math.radians(40.0)
+    t = _times(medium, theta, samples=traj.RK_MAX_STEPS // 2 + 2)
+
+    def no_runge_kutta(*_args):
+        raise AssertionError("Runge-Kutta ran")
+
+    monkeypatch.setattr(traj, "_runge_kutta", no_runge_kutta)
+    got = traj._integrated(medium, theta, t)
+    for a, b in zip(got, traj._radau(medium, theta, t), strict=True):
+        np.testing.assert_array_equal(a, b)
+    monkeypatch.undo()
+    calls = []
+    monkeypatch.setattr(traj, "_radau", _no_radau)
+    monkeypatch.setattr(traj, "_runge_kutta", lambda *args: calls.append(args[-1]) or _rk(*args))
+    quadratic = make_medium("quadratic", n=1.0, v0=1.0, g=1.0)
+    traj._integrated(quadratic, theta, _times(quadratic, theta, samples=200))
+    assert calls and max(calls) * 199 <= traj.RK_MAX_STEPS
+
+
+_rk = traj._runge_kutta

@@ -19,7 +19,7 @@ _LAZY = {
     "optimum": "arcmax.api",
     "optima": "arcmax.api",
     "SWEEP_COLUMNS": "arcmax.api",
-    "trajectory": "arcmax.trajectory",
+    "trajectory": "arcmax.paths",
     "MODELS": "arcmax.params",
     "weak_drag": "arcmax.science.weak_drag",
     "approx_theta_max": "arcmax.science.approx",
@@ -28,9 +28,9 @@ _LAZY = {
 if TYPE_CHECKING:  # pragma: no cover
     from arcmax.api import SWEEP_COLUMNS, optima, optimum, sweep, sweep_arrays
     from arcmax.params import MODELS
+    from arcmax.paths import trajectory
     from arcmax.science.approx import approx_theta_max
     from arcmax.science.weak_drag import weak_drag
-    from arcmax.trajectory import trajectory
 
 __all__ = [
     "MODELS",

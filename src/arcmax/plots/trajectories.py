@@ -164,13 +164,8 @@ def trajectory_frames(
     points: Sequence[GridPoint], g: float, angles_deg: Sequence[float], samples: int = 200
 ) -> tuple[Paths, dict[GridPoint, Paths]]:
     """Sampled paths at ``angles_deg`` in vacuum and in each medium of ``points``."""
-    import arcmax
+    from arcmax.paths import sample_paths
     from arcmax.study import make_point
-
-    # arcmax.trajectory first, through arcmax's lazy names: importing the module of the same
-    # name first would leave the module, not the function, as the package's attribute.
-    arcmax.trajectory  # noqa: B018
-    from arcmax.trajectory import sample_paths
 
     angles = np.asarray(angles_deg, dtype=float)
     theta = np.radians(angles)

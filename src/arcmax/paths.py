@@ -60,16 +60,23 @@ RK_TOLERANCE = 1e-11
 RK_ROUNDING = 1e-13
 #: Most Runge-Kutta steps per sampling interval before the path is left to Radau.
 RK_MAX_SPLIT = 64
+#: Most Runge-Kutta steps of one run (all sampling intervals): a path that would need a finer
+#: run, or whose second run (two steps an interval) is already beyond it, goes to Radau, so
+#: that a path of many samples never costs seconds of Python steps (the figures' 200 samples
+#: stay far below it: at most 64 x 199 steps).
+RK_MAX_STEPS = 100_000
 
 
 def _integrated(
     medium: LaunchProblem, theta: float, t: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """The path at times ``t``: Runge-Kutta where it converges as it should, else Radau."""
+    if 2 * (len(t) - 1) > RK_MAX_STEPS:  # too many samples to check a halving cheaply
+        return _radau(medium, theta, t)
     coarse = None
     change = math.inf
     split = 1
-    while split <= RK_MAX_SPLIT:
+    while split <= RK_MAX_SPLIT and split * (len(t) - 1) <= RK_MAX_STEPS:
         try:
             fine = _runge_kutta(medium, theta, t, split)
         except (OverflowError, ZeroDivisionError):  # a speed's power beyond floats: stiff

@@ -1,6 +1,7 @@
 """The start of every pipeline job (arcmax.job): log, thread budget, SIGTERM."""
 
 import os
+import platform
 import signal
 import subprocess
 import sys
@@ -69,7 +70,10 @@ def test_sigterm_unwinds_finally_blocks(tmp_path):
     assert (tmp_path / "cleaned").exists()
 
 
-@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc's mallopt")
+@pytest.mark.skipif(
+    not sys.platform.startswith("linux") or platform.libc_ver()[0] != "glibc",
+    reason="glibc's mallopt",
+)
 def test_keep_freed_memory_cuts_a_shards_page_faults(tmp_path):
     """A shard's numerics, after keep_freed_memory, reuse freed memory: under half the page
     faults of the same shard with malloc's defaults (measured: about a quarter)."""

@@ -117,6 +117,9 @@ def test_importing_the_package_reads_no_metadata() -> None:
     loaded = _loaded("import arcmax")
     assert "importlib.metadata" not in loaded
     assert _loaded("import arcmax; arcmax.__version__") >= {"importlib.metadata"}
+    import arcmax
+
+    assert {"__version__", "trajectory", "optimum"} <= set(dir(arcmax))
 
 
 def test_plots_import_no_integrator_or_metadata() -> None:

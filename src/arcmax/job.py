@@ -65,18 +65,21 @@ def keep_freed_memory() -> bool:
     free memory at the top of the heap to the system, so temporaries keep costing page
     faults and page zeroing in the kernel.  With blocks up to :data:`MMAP_THRESHOLD_BYTES`
     served from the heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a
-    500-point, 180-angle power-law shard took 15,000 page faults instead of 60,000-80,000,
-    and its kernel time fell from 0.15-0.5 s to 0.04-0.1 s, with the same peak memory
-    (257 MB against 254 MB).
+    400-point, 180-angle power-law shard took 1.2-1.5 s instead of 1.5-2.1 s (alone and two
+    at once on the 2-core machine), a quarter of the page faults, with about 30 MB more
+    peak memory (253 MB against 224 MB; within the shard rule's ``mem_mb``).
 
-    Returns ``True`` where it took effect (glibc, through ``ctypes``) and ``False``
-    elsewhere (macOS, musl), where it changes nothing.
+    Returns ``True`` where it took effect: Linux with glibc, through ``ctypes``.  Elsewhere
+    (macOS, Windows, musl) it returns ``False`` and changes nothing.  Under an allocator
+    preloaded in place of glibc's (jemalloc, tcmalloc) glibc's settings have no effect.
     """
     import ctypes
-    import ctypes.util
+    import platform
 
+    if not sys.platform.startswith("linux") or platform.libc_ver()[0] != "glibc":
+        return False
     try:
-        mallopt = ctypes.CDLL(ctypes.util.find_library("c") or None).mallopt
+        mallopt = ctypes.CDLL(None).mallopt  # the process's own symbols: glibc's malloc
     except (AttributeError, OSError):
         return False
     mallopt.argtypes = (ctypes.c_int, ctypes.c_int)

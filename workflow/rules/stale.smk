@@ -26,11 +26,16 @@ def _cancel_scheduler_timers():
     threading.Timer, which is not a daemon thread, so the process waited up to a second after
     the run was over for the last one to fire (about 10% of the paper study's wall time).  By
     onsuccess/onerror the scheduler has finished; its timers only wake a loop that has ended.
+    Only the scheduler's own timers are cancelled (their function is defined in its
+    _schedule_reevalutation), never another Timer of the process.
     """
     import threading
 
     for thread in threading.enumerate():
-        if isinstance(thread, threading.Timer):
+        function = getattr(thread, "function", None)
+        if isinstance(thread, threading.Timer) and "_schedule_reevalutation" in getattr(
+            function, "__qualname__", ""
+        ):
             thread.cancel()
 
 

@@ -158,8 +158,9 @@ def engine_only(config: dict, sample: int | None, threads: int | None) -> tuple[
     the pools to the rule's ``threads: 1``), so it times the same numerics the jobs run, with
     the same malloc settings (``arcmax.job.keep_freed_memory``);
     ``None`` leaves the pools at the libraries' default (one thread per core here), which
-    speeds the engine's matrix-vector products by up to a third and makes that baseline vary
-    with what else the machine runs.  A fresh process each time: the thread pools are sized
+    speeds the engine's matrix-vector products on an idle machine and slows them on a busy
+    one, so that baseline varies with what else the machine runs (on the quiet machine the
+    two agreed within 15%).  A fresh process each time: the thread pools are sized
     once, when NumPy is first imported.
     """
     env = dict(os.environ)

@@ -91,3 +91,35 @@ def test_parquet_fields_carry_unit_and_description_from_the_table(tables, tmp_pa
                 b"unit": unit.encode(),
                 b"description": description.encode(),
             }, (kind, field.name)
+
+
+def test_maxima_and_fit_jobs_read_only_their_columns_with_the_same_tables(tmp_path) -> None:
+    """The maxima and fit jobs read a shard's checked columns and their own (Parquet decodes
+    nothing else) and build the same tables, value for value, as from the whole shard."""
+    import pandas as pd
+
+    from arcmax.data.compute import write_shard
+    from arcmax.data.shards import CHECKED_COLUMNS, iter_shards
+    from arcmax.data.tables import FIT_SWEEP_COLUMNS, MAXIMA_SWEEP_COLUMNS
+    from arcmax.study import points_digest
+
+    points = [make_point("power", n, 1.0, p) for n in (0.1, 3.0) for p in (0.5, 2.5)]
+    sweep_path, optima_path = tmp_path / "sweep.parquet", tmp_path / "optima.parquet"
+    write_shard("power", "0000", points, 1.0, ANGLES, sweep_path, optima_path)
+    expected = {
+        str(sweep_path): {
+            "model": "power",
+            "shard": "0000",
+            "points": len(points),
+            "points_sha256": points_digest(points),
+        }
+    }
+
+    def shards(cols):
+        return iter_shards([str(sweep_path)], [str(optima_path)], expected, 1.0, ANGLES, cols)
+
+    for cols, build in ((MAXIMA_SWEEP_COLUMNS, maxima_table), (FIT_SWEEP_COLUMNS, fit_table)):
+        ((_, sweep, _),) = list(shards(cols))
+        assert set(sweep) == {*cols, *CHECKED_COLUMNS}
+        got, want = build(shards(cols), DEGREES), build(shards(None), DEGREES)
+        pd.testing.assert_frame_equal(got, want, check_exact=True)

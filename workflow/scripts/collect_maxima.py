@@ -9,7 +9,7 @@ def main(smk) -> None:
 
     from arcmax.data.columns import field_metadata
     from arcmax.data.shards import iter_shards
-    from arcmax.data.tables import maxima_table
+    from arcmax.data.tables import MAXIMA_SWEEP_COLUMNS, maxima_table
     from arcmax.io import write_table
 
     shards = iter_shards(
@@ -18,6 +18,7 @@ def main(smk) -> None:
         smk.params.expected,
         smk.params.g,
         smk.params.angles_deg,
+        columns=MAXIMA_SWEEP_COLUMNS,
     )
     maxima = maxima_table(shards, smk.params.degrees)
     write_table(maxima, smk.output.parquet, fields=field_metadata("maxima", maxima.columns))

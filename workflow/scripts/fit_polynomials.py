@@ -9,7 +9,7 @@ def main(smk) -> None:
 
     from arcmax.data.columns import field_metadata
     from arcmax.data.shards import iter_shards
-    from arcmax.data.tables import fit_table
+    from arcmax.data.tables import FIT_SWEEP_COLUMNS, fit_table
     from arcmax.io import write_table
 
     shards = iter_shards(
@@ -18,6 +18,7 @@ def main(smk) -> None:
         smk.params.expected,
         smk.params.g,
         smk.params.angles_deg,
+        columns=FIT_SWEEP_COLUMNS,
     )
     fits = fit_table(shards, smk.params.degrees)
     write_table(fits, smk.output.parquet, fields=field_metadata("fits", fits.columns))

@@ -168,6 +168,10 @@ def check_shard_meta(
         )
 
 
+#: The sweep columns every read checks against the shard's points and the angle grid.
+CHECKED_COLUMNS = ("n", "v0", "p", "g", "theta_deg")
+
+
 def read_shard(
     sweep_path: str | os.PathLike[str],
     optima_path: str | os.PathLike[str],
@@ -176,12 +180,15 @@ def read_shard(
     g: float,
     angles_deg: Sequence[float],
     angles_sha256: str | None = None,
+    columns: Sequence[str] | None = None,
 ) -> tuple[list[GridPoint], dict[str, np.ndarray], dict[str, np.ndarray]]:
     """Read and check one shard: its points, sweep columns as (points, angles) arrays, optima.
 
     Checks both files' metadata (:func:`check_shard_meta`) and their rows: every row's n, v0,
     p and g are its point's, every point's angles are ``angles_deg``.  Raises
-    :class:`ShardError` naming the file on any mismatch.
+    :class:`ShardError` naming the file on any mismatch.  ``columns`` reads only those sweep
+    columns (and the checked ones, :data:`CHECKED_COLUMNS`); Parquet decodes nothing else,
+    a third of the time of the whole table for the maxima and fit jobs.
     """
     import numpy as np
     import pyarrow.parquet as pq
@@ -198,7 +205,8 @@ def read_shard(
         m, n, v0, p = key.split("/")
         points.append(make_point(m, float(n), float(v0), float(p)))
     count, nang = len(points), len(angles_deg)
-    sweep_table = pq.read_table(sweep_path)
+    wanted = None if columns is None else sorted({*columns, *CHECKED_COLUMNS})
+    sweep_table = pq.read_table(sweep_path, columns=wanted)
     optima_table = pq.read_table(optima_path)
     if sweep_table.num_rows != count * nang or optima_table.num_rows != count:
         raise ShardError(
@@ -236,8 +244,10 @@ def iter_shards(
     expected: Mapping[str, Mapping[str, Any]],
     g: float,
     angles_deg: Sequence[float],
+    columns: Sequence[str] | None = None,
 ) -> Iterator[tuple[list[GridPoint], dict[str, np.ndarray], dict[str, np.ndarray]]]:
-    """:func:`read_shard` over a study's shards, one at a time (bounded memory).
+    """:func:`read_shard` over a study's shards, one at a time (bounded memory), reading the
+    sweep ``columns`` only (all when ``None``).
 
     ``expected`` maps each sweep path to its entry of
     :meth:`arcmax.study.Study.expected_shards`; every path must be there.
@@ -253,6 +263,7 @@ def iter_shards(
             g=g,
             angles_deg=angles_deg,
             angles_sha256=digest,
+            columns=columns,
         )
 
 

@@ -21,6 +21,11 @@ if TYPE_CHECKING:  # pragma: no cover
     from arcmax.study import GridPoint
 
 
+#: The sweep columns :func:`maxima_table` and :func:`fit_table` use (what their jobs read).
+FIT_SWEEP_COLUMNS = ("theta_rad", "arc_length")
+MAXIMA_SWEEP_COLUMNS = ("theta_rad", "theta_deg", "arc_length")
+
+
 def shard_fits(sweep: Mapping[str, np.ndarray], degrees: Sequence[int]) -> dict[int, BatchFit]:
     """The polynomial fits of a shard's sweeps, by degree (:func:`arcmax.fit.fit_polynomials`).
 

@@ -51,6 +51,8 @@ from functools import cache
 import numpy as np
 from scipy.optimize import brentq
 
+from arcmax.core.quadrature import gauss_legendre
+
 #: Gauss-Legendre nodes for the c1 integrals.  The integrands are analytic on [0, 1] with
 #: singularities at distance ~c/s from it, so 64 nodes give rounding-level results (the
 #: tests compare with 128).
@@ -92,12 +94,13 @@ def _check_p(p: float) -> float:
 def _unit_gauss(nodes: int) -> tuple[np.ndarray, np.ndarray]:
     """Nodes and weights of the ``nodes``-point Gauss-Legendre rule mapped to ``[0, 1]``.
 
-    ``numpy.polynomial.legendre.leggauss`` on ``[-1, 1]``, then ``x -> (x + 1)/2``,
-    ``w -> w/2``; computed once per ``nodes`` (the rule costs ~0.6 ms, a :func:`c1` without
-    it ~0.07 ms, and the critical-exponent scan calls :func:`c1` hundreds of times).  The
-    arrays are read-only: the same values as computing them afresh, bit for bit.
+    The engine's rule on ``[-1, 1]`` (:func:`arcmax.core.quadrature.gauss_legendre`), then
+    ``x -> (x + 1)/2``, ``w -> w/2``; computed once per ``nodes`` (the rule costs ~0.6 ms, a
+    :func:`c1` without it ~0.07 ms, and the critical-exponent scan calls :func:`c1` hundreds
+    of times).  The arrays are read-only: the same values as computing them afresh, bit for
+    bit.
     """
-    x, w = np.polynomial.legendre.leggauss(nodes)
+    x, w = gauss_legendre(nodes)
     x, w = 0.5 * (x + 1.0), 0.5 * w
     x.setflags(write=False)
     w.setflags(write=False)

@@ -169,15 +169,17 @@ def trajectory_frames(
 
     angles = np.asarray(angles_deg, dtype=float)
     theta = np.radians(angles)
+
+    def sampled(point: GridPoint) -> Paths:
+        _, _, x, y = sample_paths(theta_rad=theta, samples=samples, **point.engine_kwargs(g))
+        return Paths(angles.repeat(samples), x.ravel(), y.ravel())
+
     v0 = points[0].v0 if points else 1.0
-    vacuum_point = make_point("vacuum", 0.0, v0, None)
-    _, _, x, y = sample_paths(theta_rad=theta, samples=samples, **vacuum_point.engine_kwargs(g))
-    vacuum = Paths(angles.repeat(samples), x.ravel(), y.ravel())
+    vacuum = sampled(make_point("vacuum", 0.0, v0, None))
     media = {}
     for pt in points:
         try:
-            _, _, x, y = sample_paths(theta_rad=theta, samples=samples, **pt.engine_kwargs(g))
-            media[pt] = Paths(angles.repeat(samples), x.ravel(), y.ravel())
+            media[pt] = sampled(pt)
         except RuntimeError as err:  # a path too stiff to sample: drawn empty, and said
             print(f"arcmax: warning: trajectories of {pt.partition} not drawn: {err}")
             media[pt] = vacuum._replace(

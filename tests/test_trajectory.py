@@ -95,12 +95,11 @@ def test_paths_of_many_samples_go_to_radau_without_runge_kutta(monkeypatch) -> N
     for a, b in zip(got, traj._radau(medium, theta, t), strict=True):
         np.testing.assert_array_equal(a, b)
     monkeypatch.undo()
-    calls = []
+    calls, runge_kutta = [], traj._runge_kutta
     monkeypatch.setattr(traj, "_radau", _no_radau)
-    monkeypatch.setattr(traj, "_runge_kutta", lambda *args: calls.append(args[-1]) or _rk(*args))
+    monkeypatch.setattr(
+        traj, "_runge_kutta", lambda *args: calls.append(args[-1]) or runge_kutta(*args)
+    )
     quadratic = make_medium("quadratic", n=1.0, v0=1.0, g=1.0)
     traj._integrated(quadratic, theta, _times(quadratic, theta, samples=200))
     assert calls and max(calls) * 199 <= traj.RK_MAX_STEPS
-
-
-_rk = traj._runge_kutta

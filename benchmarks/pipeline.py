@@ -163,8 +163,10 @@ def engine_only(config: dict, sample: int | None, threads: int | None) -> tuple[
     two agreed within 15%).  A fresh process each time: the thread pools are sized
     once, when NumPy is first imported.
     """
+    from arcmax.job import THREAD_VARIABLES  # the pools a job sizes (limit_threads)
+
     env = dict(os.environ)
-    for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    for name in THREAD_VARIABLES:
         env.pop(name, None)
         if threads is not None:
             env[name] = str(threads)

@@ -35,11 +35,24 @@ import pytest
 import yaml
 from workflow_helpers import REPO, make_project, snakemake_command, tree_digest
 
-pytest.importorskip("snakemake_executor_plugin_slurm", reason="needs the cluster group")
-pytest.importorskip("snakemake_executor_plugin_cluster_generic", reason="needs the cluster group")
-
 sys.path.insert(0, str(Path(__file__).parent / "cluster_standins"))
 import fake_scheduler
+
+
+def _plugins_or_skip() -> None:
+    """Skip without the cluster group's plugins; fail instead in CI, which installs them."""
+    import importlib.util
+
+    for name in ("snakemake_executor_plugin_slurm", "snakemake_executor_plugin_cluster_generic"):
+        if importlib.util.find_spec(name) is None:
+            if os.environ.get("ARCMAX_REQUIRE_CLUSTER") or os.environ.get("CI"):
+                pytest.fail(f"{name} is missing; .ci/run installs it (uv sync --group cluster)")
+            pytest.skip(
+                f"{name} is not installed: uv sync --group cluster", allow_module_level=True
+            )
+
+
+_plugins_or_skip()
 
 CONFIG = "tests/configs/cluster.yaml"
 STUDY = "cluster"

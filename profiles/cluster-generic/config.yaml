@@ -3,7 +3,7 @@
 # followed by the script's path.  The command is a template: {rule}, {threads},
 # {resources.mem_mb} and {resources.runtime} (minutes) come from each rule.
 #
-#   uv sync --group cluster       # once: the executor plugins (also part of the dev group)
+#   uv sync --group cluster       # once: the executor plugins
 #   uv run snakemake --profile profiles/cluster-generic --configfile config/studies/survey.yaml
 #
 # The submit command below is for PBS/Torque (qsub); for another scheduler replace it, e.g.

@@ -1,6 +1,6 @@
 # Run a study on a SLURM cluster through snakemake-executor-plugin-slurm:
 #
-#   uv sync --group cluster       # once: the executor plugins (also part of the dev group)
+#   uv sync --group cluster       # once: the executor plugins
 #   uv run snakemake --profile profiles/slurm --configfile config/studies/survey.yaml
 #
 # Start it on the login node (in tmux or screen: it runs until the last job ends).  Snakemake

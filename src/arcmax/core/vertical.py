@@ -120,6 +120,53 @@ _Y_SPLIT, _S_TERMS, _R_TERMS = 2.0, 300, 30
 _ROOT_STEPS = 80
 
 
+#: ``psi(x)`` is taken up by ``psi(x) = psi(x + 1) - 1/x`` to ``x >= _PSI_SHIFT_TO``, where
+#: the asymptotic series to ``x^-14`` (:data:`_PSI_SERIES`) is truncated below 1e-17.
+_PSI_SHIFT_TO = 10.0
+#: ``B_2k / (2k)`` for k = 1..7 (Bernoulli numbers): ``psi(x) ~ log x - 1/(2x) - sum c_k x^-2k``.
+_PSI_SERIES = (1 / 12, -1 / 120, 1 / 252, -1 / 240, 1 / 132, -691 / 32760, 1 / 12)
+
+
+def _digamma(x: np.ndarray) -> np.ndarray:
+    """The digamma function ``psi(x) = Gamma'(x)/Gamma(x)`` for an array of ``x > 0``.
+
+    The recurrence ``psi(x) = psi(x + 1) - 1/x`` moves every element to ``z >= 10``, where
+
+    .. math:: \\psi(z) = \\log z - \\frac{1}{2z} - \\sum_{k=1}^{7} \\frac{B_{2k}}{2k\\,z^{2k}}
+
+    has a truncation error below 1e-17 (the next term is ``3617/8160 z^-16``).  Accuracy:
+    a few ulps of ``max(|psi(x)|, 1/x)`` for ``x >= 0.05`` (``tests/test_vertical_special.py``,
+    against mpmath); the engine needs it for ``x = 1/p`` and ``2/p``, ``p`` 0.25 to 4.  NumPy
+    only, so that a vertical throw does not import ``scipy.special`` (about 0.15-0.3 s in each
+    power-law shard job).
+    """
+    z = np.array(x, dtype=float)
+    shift = np.zeros_like(z)
+    while True:
+        low = z < _PSI_SHIFT_TO
+        if not low.any():
+            break
+        shift[low] += 1.0 / z[low]
+        z[low] += 1.0
+    w = 1.0 / (z * z)
+    series = 0.0
+    for c in reversed(_PSI_SERIES):
+        series = series * w + c
+    return np.log(z) - 0.5 / z - w * series - shift
+
+
+def _binomials(n: np.ndarray, terms: int) -> np.ndarray:
+    """``binom(n, k)`` for ``k = 1..terms``, one row per element of ``n`` (any real ``n``).
+
+    The product ``binom(n, k) = prod_{i=1}^{k} (n - (i - 1))/i``, as a cumulative product:
+    each factor is rounded twice (the difference is exact where ``n`` is near ``i - 1``), so
+    the relative error is at most about ``2k`` ulps, and the zeros beyond ``k = n`` are exact
+    when ``n`` is a non-negative integer.
+    """
+    i = np.arange(1, terms + 1, dtype=float)
+    return np.cumprod((np.asarray(n, dtype=float)[:, None] - (i - 1.0)) / i, axis=1)
+
+
 def _j_plus(a: np.ndarray, beta: np.ndarray) -> np.ndarray:
     """``beta^(-a) J_+(a, beta)``, ``J_+ = int_0^beta s^(a-1)/(1+s) ds``, for ``beta > 0``.
 
@@ -158,8 +205,6 @@ def _j_minus(a: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ``C_a = -(psi(a) + gamma)`` (``int_0^1 (s^(a-1) - 1)/(1-s) ds``) and
     ``R_a(y) = sum_{k>=1} binom(a-1, k) (-1)^k e^(-k y)/k``.
     """
-    from scipy.special import binom, digamma
-
     big_s = -np.expm1(-y)
     near = y <= _Y_SPLIT
     out = np.empty_like(y)
@@ -168,16 +213,14 @@ def _j_minus(a: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     out[near] = sn**an * (np.exp(np.outer(np.log(sn), k)) / (an[:, None] + k)).sum(axis=1)
     j = np.arange(1, _R_TERMS + 1)
     yf, af = y[~near], a[~near]
-    terms = binom(af[:, None] - 1.0, j) * (-1.0) ** j / j * np.exp(-np.outer(yf, j))
-    out[~near] = yf + (-(digamma(af) + np.euler_gamma)) - terms.sum(axis=1)
+    terms = _binomials(af - 1.0, _R_TERMS) * (-1.0) ** j / j * np.exp(-np.outer(yf, j))
+    out[~near] = yf + (-(_digamma(af) + np.euler_gamma)) - terms.sum(axis=1)
     return out, big_s ** (a - 1.0)
 
 
 def _fall(a: np.ndarray, target: np.ndarray) -> np.ndarray:
     """The ``y > 0`` with ``J_-(a, 1 - e^-y) = target``: safeguarded Newton, elementwise."""
-    from scipy.special import digamma
-
-    c_a = -(digamma(a) + np.euler_gamma)
+    c_a = -(_digamma(a) + np.euler_gamma)
     s0 = np.minimum(a * target, 0.25) ** (1.0 / a)
     y = np.where(a * target < 0.25, -np.log1p(-s0), np.maximum(target - c_a, 0.5))
     lo = np.zeros_like(target)

@@ -66,7 +66,7 @@ plots:
   # A medium with no point there is left out, with a warning naming the figures it loses.
   # featured: {n: 1.0, v0: 1.0}     # or {beta: 1.0, v0: 1.0}
 
-# Grid points per sweep job, as a target (>= 1; default 500): each model's points are hashed
+# Grid points per sweep job, as a target (>= 1; default 800): each model's points are hashed
 # into a power of two of shards at or above points / shard_size, so changing one grid value
 # reruns only the shards that hold it.  Lower it for more, smaller jobs (e.g. on a cluster).
-# shard_size: 500
+# shard_size: 800

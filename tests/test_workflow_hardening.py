@@ -308,7 +308,8 @@ def test_one_grid_value_reruns_only_the_shards_that_hold_it(shards_run: Path, n)
 
 
 def test_dag_of_a_large_study_has_few_jobs() -> None:
-    """10^5 points give a few hundred shards, each near the shard size, assigned fast."""
+    """10^5 points give about a hundred shards (128 of 744-811 points at the default 800),
+    each within about 10% of ``points / shards``, assigned fast."""
     import time
 
     from arcmax.study import DEFAULT_SHARD_SIZE, make_point, shard_points
@@ -322,8 +323,9 @@ def test_dag_of_a_large_study_has_few_jobs() -> None:
     shards = shard_points(points, DEFAULT_SHARD_SIZE)
     assert time.perf_counter() - start < 5.0
     sizes = [len(pts) for pts in shards.values()]
-    assert len(shards) == 256 and sum(sizes) == 100_000
-    assert max(sizes) < 2 * DEFAULT_SHARD_SIZE
+    assert DEFAULT_SHARD_SIZE == 800
+    assert len(shards) == 128 and sum(sizes) == 100_000
+    assert DEFAULT_SHARD_SIZE / 2 < min(sizes) and max(sizes) < 1.1 * DEFAULT_SHARD_SIZE
 
 
 def test_shrunk_grid_leaves_no_stale_outputs(shards_copy: Path) -> None:

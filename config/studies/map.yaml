@@ -2,8 +2,8 @@
 # exponent p and the drag number beta = n v0^p / g, the number that decides it.  Run it with
 #   uv run snakemake --cores 2 --configfile config/studies/map.yaml
 # Keys not given here come from config/config.yaml (Snakemake merges the two); see that file
-# for what every key means.  61 x 101 = 6,161 grid points at 180 angles: 16 sweep jobs of
-# about 385 points (shard_size 500 asks for 13; shards come in powers of two), then the
+# for what every key means.  61 x 101 = 6,161 grid points at 180 angles: 8 sweep jobs of
+# about 770 points (shard_size 800 asks for 8; shards come in powers of two), then the
 # study-wide jobs.  Fig. 11 is the map itself.
 
 # Outputs go to results/map/.

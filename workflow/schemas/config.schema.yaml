@@ -28,7 +28,7 @@ properties:
       two of shards at or above points / shard_size.  Lower it for more, smaller jobs (e.g.
       on a cluster).
     minimum: 1
-    default: 500
+    default: 800
   grid:
     type: object
     description: >-

@@ -19,11 +19,15 @@ from arcmax.study.angles import angles_digest
 from arcmax.study.canonical import canonical_float, canonical_number
 from arcmax.study.figure_names import figure_stems
 
-#: Default of the config key ``shard_size``: grid points per sweep job, as a target.  At 180
-#: angles a point costs ~5-25 ms of numerics, so a 500-point shard is a job of a few seconds
-#: (start-up ~1 s is then small) and 10^5 points give 256 jobs, 10^4 give 32 (enough for two
-#: cores or a few cluster nodes).  A study smaller than one shard is one job per model.
-DEFAULT_SHARD_SIZE = 500
+#: Default of the config key ``shard_size``: grid points per sweep job, as a target (a
+#: model's shards hold half of it to all of it on average, each within ~10% of that mean).
+#: At 180 angles a point costs ~3 ms of numerics and a job ~0.6-0.8 s of its own
+#: (interpreter, imports, writing, Snakemake's handling), so shards of 400-800 points keep
+#: that to a fifth or less: 10^5 points give 128 jobs, 10^4 give 16, 10^3 give 2 (one per
+#: core on a laptop).  Measured on the 2-core machine, 10^4 points: 16 shards took 38-40 s
+#: of job time where 32 shards of the old default (500) took 50-54 s.  A study smaller
+#: than one shard is one job per model.
+DEFAULT_SHARD_SIZE = 800
 
 
 @dataclass(frozen=True, order=True)

@@ -2,7 +2,9 @@
 
 Run as ``uv run python benchmarks/pipeline.py`` (about 10^2, 10^3, 10^4 and 10^5 points, plus
 the paper's study), or small with ``--max-points 1000``, after ``uv sync --compile-bytecode``
-(recorded as ``bytecode``: without it every job compiles its imports afresh).  For each study,
+(recorded as ``bytecode``: without it every job compiles its imports afresh), in the default
+environment: that sync leaves out the cluster group, whose executor plugins Snakemake would
+import at every start (the plugins present are recorded as ``snakemake_plugins``).  For each study,
 in one run on this machine:
 
 - a copy of the workflow (``Snakefile``, ``workflow/``, ``config/``, ``profiles/``,
@@ -265,6 +267,23 @@ def scaling(results: list[dict]) -> dict:
     return out
 
 
+def snakemake_plugins() -> list[str]:
+    """The Snakemake plugin packages in this environment, with their versions.
+
+    Snakemake imports every installed plugin at each start (the slurm executor plugin's
+    import, pandas with it, cost 0.6 s), so the environment is part of what is measured:
+    the default one (``uv sync --compile-bytecode``) has no executor plugin.
+    """
+    from importlib.metadata import distributions
+
+    names = set()
+    for dist in distributions():
+        name = dist.metadata["Name"].lower().replace("_", "-")
+        if re.match(r"snakemake-(executor|storage|logger|report|scheduler)-plugin-", name):
+            names.add(f"{name}=={dist.version}")
+    return sorted(names)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--max-points", type=int, default=100_000, help="largest study to run")
@@ -306,6 +325,7 @@ def main() -> None:
         "python": platform.python_version(),
         "machine": platform.machine(),
         "arcmax": arcmax.__version__,
+        "snakemake_plugins": snakemake_plugins(),
         "p_min": args.p_min,
         "load_average_at_end": os.getloadavg(),
         "results": results,

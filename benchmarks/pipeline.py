@@ -271,8 +271,9 @@ def snakemake_plugins() -> list[str]:
     """The Snakemake plugin packages in this environment, with their versions.
 
     Snakemake imports every installed plugin at each start (the slurm executor plugin's
-    import, pandas with it, cost 0.6 s), so the environment is part of what is measured:
-    the default one (``uv sync --compile-bytecode``) has no executor plugin.
+    import, pandas with it, added 0.35-0.6 s to a dry run), so the environment is part of
+    what is measured: the default one (``uv sync --compile-bytecode``) has no executor
+    plugin.
     """
     from importlib.metadata import distributions
 

@@ -39,20 +39,29 @@ sys.path.insert(0, str(Path(__file__).parent / "cluster_standins"))
 import fake_scheduler
 
 
+def _required_by() -> str | None:
+    """The variable that makes the cluster tests required (``.ci/run`` sets the first)."""
+    for name in ("ARCMAX_REQUIRE_CLUSTER", "CI"):
+        if os.environ.get(name, "").strip().lower() not in ("", "0", "false", "no"):
+            return name
+    return None
+
+
+@pytest.fixture(scope="module", autouse=True)
 def _plugins_or_skip() -> None:
-    """Skip without the cluster group's plugins; fail instead in CI, which installs them."""
+    """Skip without the cluster group's plugins, or fail each test where they are required:
+    a fixture, so that the rest of the suite still runs."""
     import importlib.util
 
     for name in ("snakemake_executor_plugin_slurm", "snakemake_executor_plugin_cluster_generic"):
         if importlib.util.find_spec(name) is None:
-            if os.environ.get("ARCMAX_REQUIRE_CLUSTER") or os.environ.get("CI"):
-                pytest.fail(f"{name} is missing; .ci/run installs it (uv sync --group cluster)")
-            pytest.skip(
-                f"{name} is not installed: uv sync --group cluster", allow_module_level=True
-            )
+            if required := _required_by():
+                pytest.fail(
+                    f"{name} is missing and {required} is set: run `uv sync --group cluster`"
+                    f" (as .ci/run does) or unset {required}"
+                )
+            pytest.skip(f"{name} is not installed: uv sync --group cluster")
 
-
-_plugins_or_skip()
 
 CONFIG = "tests/configs/cluster.yaml"
 STUDY = "cluster"

@@ -3,8 +3,9 @@
 # followed by the script's path.  The command is a template: {rule}, {threads},
 # {resources.mem_mb} and {resources.runtime} (minutes) come from each rule.
 #
-#   uv sync --group cluster       # once: the executor plugins
-#   uv run snakemake --profile profiles/cluster-generic --configfile config/studies/survey.yaml
+#   uv run --group cluster snakemake --profile profiles/cluster-generic --configfile <study.yaml>
+#
+# (--group cluster: the executor plugins, installed where missing.)
 #
 # The submit command below is for PBS/Torque (qsub); for another scheduler replace it, e.g.
 # LSF:   bsub -n {threads} -M {resources.mem_mb} -W {resources.runtime} -J arcmax.{rule}

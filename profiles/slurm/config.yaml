@@ -1,7 +1,8 @@
 # Run a study on a SLURM cluster through snakemake-executor-plugin-slurm:
 #
-#   uv sync --group cluster       # once: the executor plugins
-#   uv run snakemake --profile profiles/slurm --configfile config/studies/survey.yaml
+#   uv run --group cluster snakemake --profile profiles/slurm --configfile <study.yaml>
+#
+# (--group cluster: the executor plugins, installed where missing.)
 #
 # Start it on the login node (in tmux or screen: it runs until the last job ends).  Snakemake
 # submits one SLURM job per job of the DAG with sbatch; each job runs its rule through `srun`

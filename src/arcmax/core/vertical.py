@@ -121,7 +121,7 @@ _ROOT_STEPS = 80
 
 
 #: ``psi(x)`` is taken up by ``psi(x) = psi(x + 1) - 1/x`` to ``x >= _PSI_SHIFT_TO``, where
-#: the asymptotic series to ``x^-14`` (:data:`_PSI_SERIES`) is truncated below 1e-17.
+#: the asymptotic series to ``x^-14`` (:data:`_PSI_SERIES`) is truncated below 5e-17.
 _PSI_SHIFT_TO = 10.0
 #: ``B_2k / (2k)`` for k = 1..7 (Bernoulli numbers): ``psi(x) ~ log x - 1/(2x) - sum c_k x^-2k``.
 _PSI_SERIES = (1 / 12, -1 / 120, 1 / 252, -1 / 240, 1 / 132, -691 / 32760, 1 / 12)
@@ -130,25 +130,36 @@ _PSI_SERIES = (1 / 12, -1 / 120, 1 / 252, -1 / 240, 1 / 132, -691 / 32760, 1 / 1
 def _digamma(x: np.ndarray) -> np.ndarray:
     """The digamma function ``psi(x) = Gamma'(x)/Gamma(x)`` for an array of ``x > 0``.
 
-    The recurrence ``psi(x) = psi(x + 1) - 1/x`` moves every element to ``z >= 10``, where
+    The recurrence ``psi(x) = psi(x + 1) - 1/x`` (at most 10 steps) moves every element to
+    ``z >= 10``, where
 
     .. math:: \\psi(z) = \\log z - \\frac{1}{2z} - \\sum_{k=1}^{7} \\frac{B_{2k}}{2k\\,z^{2k}}
 
-    has a truncation error below 1e-17 (the next term is ``3617/8160 z^-16``).  Accuracy:
-    a few ulps of ``max(|psi(x)|, 1/x)`` for ``x >= 0.05`` (``tests/test_vertical_special.py``,
-    against mpmath); the engine needs it for ``x = 1/p`` and ``2/p``, ``p`` 0.25 to 4.  NumPy
-    only, so that a vertical throw does not import ``scipy.special`` (about 0.15-0.3 s in each
+    has a truncation error below 5e-17 (the next term is ``3617/8160 z^-16``).  Accuracy
+    (``tests/test_vertical_special.py``, against mpmath): within 12 ulps of
+    ``max(|psi(x)|, 1)`` for ``x >= 0.05`` (measured up to 11), an absolute bound where
+    ``|psi| < 1`` (near its root 1.4616..., ``psi`` has no relative accuracy); within 2 ulps
+    of ``psi`` for ``x >= 10``.  That is what ``J_-`` needs, where ``psi`` is added to
+    ``y >= 2``; the engine calls it for ``x = 1/p`` and ``2/p``, ``p`` 0.25 to 4.  NumPy only,
+    so that a vertical throw does not import ``scipy.special`` (0.12-0.25 s in each
     power-law shard job).
+
+    Raises
+    ------
+    ValueError
+        If an element is not a positive finite number.
     """
     z = np.array(x, dtype=float)
+    if not np.all((z > 0) & np.isfinite(z)):
+        raise ValueError("digamma: every x must be positive and finite")
     shift = np.zeros_like(z)
-    while True:
+    for _ in range(int(_PSI_SHIFT_TO)):  # x > 0 reaches 10 within 10 steps
         low = z < _PSI_SHIFT_TO
         if not low.any():
             break
         shift[low] += 1.0 / z[low]
         z[low] += 1.0
-    w = 1.0 / (z * z)
+    w = (1.0 / z) ** 2
     series = 0.0
     for c in reversed(_PSI_SERIES):
         series = series * w + c

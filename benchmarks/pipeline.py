@@ -147,7 +147,9 @@ def _engine_only_here(config: dict, sample: int | None) -> tuple[float, int]:
     points.sort(key=lambda pt: (pt.n, pt.v0, pt.p))
     angles = angle_grid_deg(ANGLES["start"], ANGLES["stop"], ANGLES["step"])
     start = time.perf_counter()
-    for i in range(0, len(points), 500):  # shard-sized calls: the same work, bounded memory
+    # Calls of 500 points (bounded memory; what a shard's numerics do, whatever its size):
+    # the baseline of every run since the shards were introduced.
+    for i in range(0, len(points), 500):
         compute_shard("power", "0000", points[i : i + 500], float(config["g"]), angles)
     elapsed = time.perf_counter() - start
     return elapsed * total / len(points), len(points)

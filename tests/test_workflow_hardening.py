@@ -309,7 +309,8 @@ def test_one_grid_value_reruns_only_the_shards_that_hold_it(shards_run: Path, n)
 
 def test_dag_of_a_large_study_has_few_jobs() -> None:
     """10^5 points give about a hundred shards (128 of 744-811 points at the default 800),
-    each within about 10% of ``points / shards``, assigned fast."""
+    each within 10% of their mean, ``points / shards``, assigned fast; the schema documents
+    the same default."""
     import time
 
     from arcmax.study import DEFAULT_SHARD_SIZE, make_point, shard_points
@@ -325,7 +326,10 @@ def test_dag_of_a_large_study_has_few_jobs() -> None:
     sizes = [len(pts) for pts in shards.values()]
     assert DEFAULT_SHARD_SIZE == 800
     assert len(shards) == 128 and sum(sizes) == 100_000
-    assert DEFAULT_SHARD_SIZE / 2 < min(sizes) and max(sizes) < 1.1 * DEFAULT_SHARD_SIZE
+    mean = 100_000 / 128
+    assert 0.9 * mean < min(sizes) and max(sizes) < 1.1 * mean
+    schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    assert schema["properties"]["shard_size"]["default"] == DEFAULT_SHARD_SIZE
 
 
 def test_shrunk_grid_leaves_no_stale_outputs(shards_copy: Path) -> None:

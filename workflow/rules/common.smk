@@ -84,10 +84,11 @@ SWEEPS = [STUDY.sweep_path(key) for key in SHARDS]
 OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 #: Cost of a point at 180 angles, seconds: sweep and both optima took 0.02-0.04 s a point in
-#: benchmarks/pipeline.json (a loaded 2-core machine); 0.06 leaves room.  Memory: a
-#: 500-point shard peaked at 110-135 MB (benchmark max_rss): the interpreter with numpy and
-#: pyarrow, plus the shard's tables and the engine's work arrays (bounded by
-#: arcmax.data.compute.PAIRS_PER_CALL), ~1 kB a point-angle with a margin.
+#: benchmarks/pipeline.json (a loaded 2-core machine); 0.06 leaves room.  Memory: the
+#: 708-856-point shards of the 10^5-point benchmark peaked at 277 MB (max_rss, with
+#: arcmax.job.keep_freed_memory): the interpreter with numpy and pyarrow, plus the shard's
+#: tables and the engine's work arrays (bounded by arcmax.data.compute.PAIRS_PER_CALL),
+#: below 250 MB + ~1 kB a point-angle (394 MB for 800 points at 180 angles).
 SECONDS_PER_POINT_ANGLE = 0.06 / 180
 MB_PER_POINT_ANGLE = 0.001
 

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from workflow_helpers import run_fresh_python
 
 from arcmax import figures
 from arcmax.plots import (
@@ -235,9 +236,6 @@ def test_trajectory_frames_leave_arcmax_trajectory_the_function():
     """Sampling the figures' paths imports :mod:`arcmax.paths`; ``arcmax.trajectory`` stays
     the function, whichever is imported first (it was once a module of the same name, which
     replaced the function on the package when the plots imported it first)."""
-    import subprocess
-    import sys
-
     code = (
         "from arcmax.plots import trajectory_frames\n"
         "from arcmax.study import make_point\n"
@@ -246,6 +244,4 @@ def test_trajectory_frames_leave_arcmax_trajectory_the_function():
         "from arcmax.paths import sample_paths\n"
         "print(len(arcmax.trajectory('linear', [0.5], n=1.0, samples=3)))\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.split() == ["3"]
+    assert run_fresh_python(code).split() == ["3"]

@@ -8,11 +8,9 @@ what it loaded.
 from __future__ import annotations
 
 import ast
-import subprocess
-import sys
 
 import pytest
-from workflow_helpers import REPO
+from workflow_helpers import REPO, run_fresh_python
 
 SRC = REPO / "src" / "arcmax"
 
@@ -52,9 +50,7 @@ def test_core_imports_no_tables_io_plots_or_workflow(path) -> None:
 
 def _loaded(statement: str) -> set[str]:
     code = f"import sys\n{statement}\nprint('\\n'.join(sorted(sys.modules)))"
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
-    return set(done.stdout.split())
+    return set(run_fresh_python(code).split())
 
 
 def test_core_loads_no_tables_io_plots_or_study() -> None:

@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import ast
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +18,7 @@ import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 import pytest
 from workflow_fixtures import SMALL_CONFIG
-from workflow_helpers import REPO, run_snakemake
+from workflow_helpers import REPO, run_fresh_python, run_snakemake
 
 from arcmax.api import SWEEP_COLUMNS
 from arcmax.data.columns import (
@@ -301,8 +299,7 @@ def test_sweep_job_starts_lean() -> None:
         "       'pandas') or m == 'arcmax.plots']\n"
         "assert not bad, bad\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
+    run_fresh_python(code)
 
 
 def test_every_rule_declares_threads_resources_and_log() -> None:

@@ -22,6 +22,16 @@ CONFIGS = Path(__file__).resolve().parent / "configs"
 PROJECT_FILES = ("Snakefile", "workflow", "config", "profiles", "uv.lock")
 
 
+def run_fresh_python(code: str) -> str:
+    """Run ``code`` in a fresh interpreter (this one's executable); return its standard output.
+
+    Fails the test, with the interpreter's standard error, when it exits non-zero.
+    """
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
 def make_project(where: Path) -> Path:
     """Copy the workflow files and the test configs into ``where`` and return it."""
     where.mkdir(parents=True, exist_ok=True)

@@ -83,8 +83,9 @@ EXPECTED = STUDY.expected_shards()
 SWEEPS = [STUDY.sweep_path(key) for key in SHARDS]
 OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
-#: Cost of a point at 180 angles, seconds: sweep and both optima took 0.02-0.04 s a point in
-#: benchmarks/pipeline.json (a loaded 2-core machine); 0.06 leaves room.  Memory: the
+#: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took
+#: 0.02-0.04 s a point when this was set and take 2-3 ms now (benchmarks/pipeline.json); 0.06
+#: is kept as a wide margin for slow or shared cluster nodes.  Memory: the
 #: 708-856-point shards of the 10^5-point benchmark peaked at 277 MB (max_rss, with
 #: arcmax.job.keep_freed_memory): the interpreter with numpy and pyarrow, plus the shard's
 #: tables and the engine's work arrays (bounded by arcmax.data.compute.PAIRS_PER_CALL),

@@ -93,7 +93,8 @@ def test_bad_p_refused(bad):
 
 def test_readme_block_is_the_computed_table():
     # The README's weak-drag table is the output of `python -m arcmax.science.findings
-    # --readme`, not typed in: c1 and p_c must match, c2 within its error.
+    # --readme`, not typed in: c1, the printed error of c2 and p_c must match, c2 within its
+    # error, and the engine's c1 within 1e-8 (its last digit is the engine's noise).
     from pathlib import Path
 
     text = (Path(__file__).parents[1] / "README.md").read_text()
@@ -109,10 +110,12 @@ def test_readme_block_is_the_computed_table():
     ]
     assert len(rows) == 7
     for cells in rows:
-        p, c1, _, c2, _ = (float(c) for c in cells)
+        p, c1, c1_engine, c2, _ = (float(c) for c in cells)
         res = arcmax.weak_drag(p, second_order=True)
         assert c1 == pytest.approx(res["c1_deg"], abs=1e-9)
+        assert c1_engine == pytest.approx(res["c1_fd_deg"], abs=1e-8)
         assert c2 == pytest.approx(res["c2_deg"], abs=max(10 * res["c2_error_deg"], 2e-6))
+        assert cells[4].strip() == f"{res['c2_error_deg']:.1e}"
     (pc,) = wd.critical_exponents()
     assert f"p_c = {pc:.7f}" in block
 

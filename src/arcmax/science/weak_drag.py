@@ -64,7 +64,10 @@ P_RANGE = (0.25, 4.0)
 P_SCAN_STEP = 0.01
 #: Largest drag number of the Richardson ladder for c1 and c2 (engine points at BETA_START /
 #: 2**k, k = 0..RICHARDSON_LEVELS-1).  Small enough that the expansion converges fast, large
-#: enough that the engine's ~1e-12 rad noise divided by beta^2 stays below 1e-6 of c2.
+#: enough that the engine's error bound on theta* (about 1e-9 degrees), divided by beta^2 and
+#: carried through the extrapolation, bounds c2 to about 5e-4 degrees (the Findings' "± c2",
+#: under 1e-3 of c2 at every p of the table).  The bound is conservative: engine changes
+#: within it have moved c2 by 3e-6.
 BETA_START = 0.04
 RICHARDSON_LEVELS = 5
 

@@ -61,3 +61,52 @@ def test_limit_below_vertical_predicts_engine():
     predicted = law["theta_inf_deg"] - law["A"] * 1000.0 ** (-law["gamma"])
     exact = theta_max(4.0, 1000.0)[0]
     assert abs(predicted - exact) < 0.05
+
+
+def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
+    # Findings' asymptotics.png: p < 2 as 90 - theta* on log axes with the near-vertical law,
+    # p >= 2 as theta* itself with the fitted law (and, for p > 2, its limit dashed).
+    import matplotlib.pyplot as plt
+
+    from arcmax.science import findings
+
+    saved = []
+    monkeypatch.setattr(findings, "_save_png", lambda fig, path: saved.append(fig))
+    beta = np.geomspace(10.0, 1e6, 5)
+    data, laws = {}, []
+    for p in findings.ASYMPTOTIC_P:
+        theta = 90.0 - 10.0 / beta ** (0.1 * p)
+        data[p] = {
+            "beta": beta,
+            "theta_deg": theta,
+            "uncertainty_deg": np.full(beta.size, 1e-9),
+            "nv_delta_deg": np.where(beta > 100, 90.0 - theta, np.nan),
+        }
+        if p < 2:
+            laws.append({"p": p})
+        elif p == 2:
+            laws.append({"p": p, "k": 0.25, "b": -0.6})
+        else:
+            laws.append({"p": p, "theta_inf_deg": 60.0 + p, "A": 9.0, "gamma": 1 - 2 / p})
+    findings._asymptotics_figure(data, laws, None, plt)
+    (fig,) = saved
+    low, high = fig.axes
+    assert [t.get_text() for t in low.get_legend().get_texts()] == [
+        f"p = {p:g}" for p in findings.ASYMPTOTIC_P if p < 2
+    ]
+    assert [t.get_text() for t in high.get_legend().get_texts()] == ["p = 2", "p = 3", "p = 4"]
+    assert low.get_yscale() == "log" and high.get_yscale() == "linear"
+    curves = [line for line in high.get_lines() if line.get_linestyle() == "-"]
+    assert len(curves) == 3
+    for line, law in zip(curves, laws[-3:], strict=True):
+        x, y = line.get_xdata(), line.get_ydata()
+        assert x[0] == pytest.approx(10.0) and x[-1] == pytest.approx(1e6)
+        if "k" in law:
+            expected = 90.0 - np.degrees(np.exp(law["b"]) * x ** -law["k"])
+        else:
+            expected = law["theta_inf_deg"] - law["A"] * x ** -law["gamma"]
+        np.testing.assert_allclose(y, expected, rtol=1e-12)
+    limits = sorted(
+        line.get_ydata()[0] for line in high.get_lines() if line.get_linestyle() == "--"
+    )
+    assert limits == [63.0, 64.0]

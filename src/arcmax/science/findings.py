@@ -156,6 +156,53 @@ def weak_drag_section(out: Path, plt) -> tuple[str, list[dict]]:
     return "\n".join(text), rows
 
 
+def _asymptotics_figure(data: dict, laws: list[dict], path: Path, plt) -> None:
+    """The strong-drag figure: ``90° - theta*`` on log axes for the exponents whose optimum
+    goes to the vertical (``p < 2``; dots the engine where it resolves ``delta*``, lines the
+    near-vertical law), and ``theta*`` itself for ``p >= 2`` (dots the engine, lines the
+    fitted law of :func:`arcmax.science.asymptotics.strong_drag_law`, dashed its limit
+    ``theta_inf`` for ``p > 2``)."""
+    fig, (low, high) = plt.subplots(1, 2, figsize=(10, 4), layout="constrained")
+    for k, (p, law) in enumerate(zip(ASYMPTOTIC_P, laws, strict=True)):
+        d, colour = data[p], f"C{k}"
+        if p < 2:
+            delta = 90.0 - d["theta_deg"]
+            ok = delta > 10 * d["uncertainty_deg"]
+            low.loglog(d["beta"][ok], delta[ok], "o", ms=3, color=colour, label=f"p = {p:g}")
+            nv = np.isfinite(d["nv_delta_deg"])
+            if nv.any():
+                low.loglog(d["beta"][nv], d["nv_delta_deg"][nv], "-", color=colour, lw=1)
+            continue
+        high.semilogx(d["beta"], d["theta_deg"], "o", ms=3, color=colour, label=f"p = {p:g}")
+        beta = np.geomspace(d["beta"].min(), d["beta"].max(), 200)
+        if "k" in law:
+            fitted = 90.0 - np.degrees(np.exp(law["b"] - law["k"] * np.log(beta)))
+        elif "theta_inf_deg" in law:
+            fitted = law["theta_inf_deg"] - law["A"] * beta ** (-law["gamma"])
+            high.axhline(law["theta_inf_deg"], color=colour, ls="--", lw=0.8)
+        else:  # pragma: no cover - every p >= 2 has a law
+            continue
+        high.semilogx(beta, fitted, "-", color=colour, lw=1)
+    low.axhline(1e-7, color="0.5", ls=":", lw=1)
+    low.annotate("engine resolution (~1e-7°)", (0.6, 1.3e-7), color="0.4", fontsize=8)
+    low.set(
+        xlabel="beta",
+        ylabel="90° − theta* (deg)",
+        ylim=(1e-12, 100),
+        title="p < 2: theta* → 90° (dots engine, lines near-vertical law)",
+    )
+    low.legend(fontsize=8, loc="lower left")
+    high.axhline(90.0, color="0.5", ls=":", lw=1)
+    high.set(
+        xlabel="beta",
+        ylabel="theta* (deg)",
+        title="p ≥ 2: dots engine, lines fitted law, dashed its limit",
+    )
+    high.legend(fontsize=8, loc="center right")
+    _save_png(fig, path)
+    plt.close(fig)
+
+
 def asymptotics_section(out: Path, plt) -> str:
     """The strong-drag laws per p, a table and a figure."""
     from arcmax.science import asymptotics as asy
@@ -178,26 +225,7 @@ def asymptotics_section(out: Path, plt) -> str:
         law["last_resolved_beta"] = float(d["beta"][resolved].max()) if resolved.any() else None
         laws.append(law)
     _write_csv(laws, out / "asymptotics.csv")
-    fig, ax = plt.subplots(figsize=(6.4, 4), layout="constrained")
-    for k, p in enumerate(ASYMPTOTIC_P):
-        d = data[p]
-        delta = 90.0 - d["theta_deg"]
-        ok = delta > 10 * d["uncertainty_deg"]
-        ax.loglog(d["beta"][ok], delta[ok], "o", ms=3, color=f"C{k}", label=f"p = {p:g}")
-        nv = np.isfinite(d["nv_delta_deg"])
-        if p < 2 and nv.any():
-            ax.loglog(d["beta"][nv], d["nv_delta_deg"][nv], "-", color=f"C{k}", lw=1)
-    ax.axhline(1e-7, color="0.5", ls=":", lw=1)
-    ax.annotate("engine resolution (~1e-7°)", (0.6, 1.3e-7), color="0.4", fontsize=8)
-    ax.set(
-        xlabel="beta",
-        ylabel="90° − theta* (deg)",
-        ylim=(1e-12, 60),
-        title="Strong drag: dots engine, lines near-vertical law",
-    )
-    ax.legend(ncol=2, fontsize=8, loc="lower left")
-    _save_png(fig, out / "asymptotics.png")
-    plt.close(fig)
+    _asymptotics_figure(data, laws, out / "asymptotics.png", plt)
 
     def law_text(r):
         if "a" in r:

@@ -294,26 +294,28 @@ def convergence_section(out: Path, plt) -> str:
     need = cv.degrees_needed(rows)
     _write_csv(rows, out / "convergence.csv")
     _write_csv(need, out / "degrees_needed.csv")
-    fig, ax = plt.subplots(figsize=(6.4, 4), layout="constrained")
-    styles = {"monomial": ":", "chebyshev": "-", "chebyshev_sin": "--"}
+    bases = {
+        "monomial": "monomial (the paper's)",
+        "chebyshev": "Chebyshev in θ",
+        "chebyshev_sin": "Chebyshev in sin θ",
+    }
+    fig, axes = plt.subplots(1, 3, figsize=(12, 4), sharey=True, layout="constrained")
     labels = sorted({(r["case"], r["beta"]) for r in rows}, key=str)
-    for k, (case, beta) in enumerate(labels):
-        for basis, ls in styles.items():
+    for ax, (basis, title) in zip(axes, bases.items(), strict=True):
+        for k, (case, beta) in enumerate(labels):
             sel = [r for r in rows if (r["case"], r["beta"], r["basis"]) == (case, beta, basis)]
             ax.semilogy(
                 [r["degree"] for r in sel],
                 [r["error_deg"] for r in sel],
-                ls,
                 color=f"C{k}",
                 lw=1,
-                label=f"{case}, β={beta:g}" if basis == "chebyshev" else None,
+                label=f"{case}, β={beta:g}",
             )
-    ax.set(
-        xlabel="polynomial degree",
-        ylabel="|θ*_fit − θ*| (deg)",
-        title="Fit convergence: — Chebyshev(θ), ··· monomial, - - Chebyshev(sin θ)",
-    )
-    ax.legend(fontsize=7, ncol=2)
+        ax.set(xlabel="polynomial degree", title=title)
+    axes[0].set_ylabel("|θ*_fit − θ*| (deg)")
+    handles, names = axes[0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="outside lower center", ncol=len(labels), fontsize=8)
+    fig.suptitle("Fit convergence: error of the fitted maximum on the paper's grid")
     _save_png(fig, out / "convergence.png")
     plt.close(fig)
     rho = cv.predicted_rate(cv.PAPER_GRID_RAD.min(), cv.PAPER_GRID_RAD.max(), math.pi / 2)

@@ -113,6 +113,23 @@ def test_jobs_that_need_no_special_functions_load_no_scipy() -> None:
     assert "scipy.special" in loaded
 
 
+def test_findings_load_no_optimizer() -> None:
+    """The Findings' root finding and law fits are the package's own (``core.roots.brent``,
+    ``science.asymptotics._curve_fit``): the Findings job does not import ``scipy.optimize``
+    (0.15-0.25 s)."""
+    loaded = _loaded(
+        "import numpy as np\n"
+        "import arcmax.science.findings, arcmax.science.weak_drag as w\n"
+        "import arcmax.science.asymptotics as a\n"
+        "w.critical_exponents()\n"
+        "b = np.geomspace(10.0, 1e6, 9)\n"
+        "a.strong_drag_law(4.0, b, 70.0 - 9.0 * b**-0.5)\n"
+        "a.strong_drag_law(2.0, b, 90.0 - np.degrees(0.5 * b**-0.2))\n"
+        "a.strong_drag_law(1.0, b, 90.0 - 1e-3 / b, -0.5 * b)"
+    )
+    assert not {m for m in loaded if m.startswith("scipy.optimize")}
+
+
 def test_importing_the_package_reads_no_metadata() -> None:
     """``import arcmax`` defers ``__version__`` (``importlib.metadata``) to its first use."""
     loaded = _loaded("import arcmax")

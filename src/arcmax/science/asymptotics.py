@@ -54,7 +54,6 @@ import math
 import warnings
 
 import numpy as np
-from scipy.optimize import curve_fit
 
 #: Offsets from the vertical (radians) at which L is sampled for the near-vertical
 #: coefficients: large enough that L(delta) - L(90) ~ delta^2 beta^(-2/p) stays far above L's
@@ -109,13 +108,74 @@ def near_vertical_many(ps, betas) -> list[dict[str, float]]:
     return out
 
 
+def _curve_fit(f, x, y, p0, max_steps: int = 200):
+    """Least squares ``min_q sum_i (f(x_i, *q) - y_i)^2`` by Levenberg-Marquardt.
+
+    The Jacobian is taken by complex step (``Im f(q + i h e_j) / h``), exact to rounding for
+    the analytic laws fitted here, so the iteration runs to the minimum's own rounding (it
+    stops at a step below 1e-14 of the parameters, or a decrease of the sum of squares below
+    1e-15 of it): tighter than SciPy's ``curve_fit`` (1.5e-8), which it replaces so that the
+    Findings job need not import ``scipy.optimize``.  On the Findings' data the two agree
+    within 1e-5 of each parameter's standard error, this one's sum of squares no larger (the
+    tests).  Returns the parameters and their covariance ``(J^T J)^+ s^2``,
+    ``s^2 = sum r^2 / (n - k)``: as ``curve_fit`` without weights.
+
+    Raises
+    ------
+    RuntimeError
+        Without convergence in ``max_steps`` steps.
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    q = np.asarray(p0, dtype=float).copy()
+    h = 1e-30
+
+    def jacobian(q):
+        cols = []
+        for j in range(q.size):
+            qc = q.astype(complex)
+            qc[j] += 1j * h
+            cols.append(np.imag(f(x, *qc)) / h)
+        return np.stack(cols, axis=1)
+
+    r = f(x, *q) - y
+    cost, damping = float(r @ r), 1e-3
+    for _ in range(max_steps):
+        jac = jacobian(q)
+        normal, grad = jac.T @ jac, jac.T @ r
+        while True:
+            step = np.linalg.solve(normal + damping * np.diag(np.diag(normal)), -grad)
+            with np.errstate(over="ignore", invalid="ignore"):  # a step too far: refused below
+                trial_r = f(x, *(q + step)) - y
+                trial = float(trial_r @ trial_r)
+            if np.isfinite(trial) and trial <= cost:
+                break
+            damping *= 10.0
+            if damping > 1e20:  # no step decreases the sum of squares: at its minimum
+                step = np.zeros_like(q)
+                break
+        if not step.any():
+            break
+        q, r = q + step, trial_r
+        small = np.all(np.abs(step) <= 1e-14 * np.abs(q))
+        stalled = cost - trial <= 1e-15 * cost  # the sum of squares at its rounding level
+        cost, damping = trial, max(damping / 10.0, 1e-12)
+        if small or stalled:
+            break
+    else:
+        raise RuntimeError(f"least squares: no convergence in {max_steps} steps")
+    jac = jacobian(q)
+    dof = max(x.size - q.size, 1)
+    return q, np.linalg.pinv(jac.T @ jac) * cost / dof
+
+
 def _fit_with_error(f, x, y, p0, drop_half=True):
-    """curve_fit with an uncertainty: max(standard error, change without the lower half)."""
-    popt, pcov = curve_fit(f, x, y, p0=p0, maxfev=20000)
+    """A least-squares fit (:func:`_curve_fit`) with an uncertainty: the larger of the
+    standard error and the change when the lower half of the points is dropped."""
+    popt, pcov = _curve_fit(f, x, y, p0)
     err = np.sqrt(np.abs(np.diag(pcov)))
     if drop_half and len(x) >= 8:
         half = len(x) // 2
-        popt2, _ = curve_fit(f, x[half:], y[half:], p0=popt, maxfev=20000)
+        popt2, _ = _curve_fit(f, x[half:], y[half:], popt)
         err = np.maximum(err, np.abs(popt2 - popt))
     return popt, err
 

@@ -49,9 +49,9 @@ from collections.abc import Sequence
 from functools import cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from arcmax.core.quadrature import gauss_legendre
+from arcmax.core.roots import brent
 
 #: Gauss-Legendre nodes for the c1 integrals.  The integrands are analytic on [0, 1] with
 #: singularities at distance ~c/s from it, so 64 nodes give rounding-level results (the
@@ -74,9 +74,7 @@ RICHARDSON_LEVELS = 5
 
 def _vacuum_theta0() -> float:
     """The vacuum optimum, radians: the root of ``s artanh(s) = 1`` (about 56.4658 degrees)."""
-    return float(
-        brentq(lambda t: math.sin(t) * math.atanh(math.sin(t)) - 1.0, 0.5, 1.5, xtol=1e-16)
-    )
+    return brent(lambda t: math.sin(t) * math.atanh(math.sin(t)) - 1.0, 0.5, 1.5, xtol=1e-16)
 
 
 #: The vacuum optimum, radians and degrees.
@@ -156,7 +154,7 @@ def critical_exponents(
     vals = np.array([c1(float(p)) for p in grid])
     roots = []
     for k in np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0):
-        roots.append(float(brentq(c1, grid[k], grid[k + 1], xtol=xtol, rtol=1e-15)))
+        roots.append(float(brent(c1, float(grid[k]), float(grid[k + 1]), xtol=xtol, rtol=1e-15)))
     roots.extend(float(grid[k]) for k in np.flatnonzero(vals == 0.0))
     return sorted(roots)
 

@@ -103,3 +103,14 @@ def test_findings_range_table(tmp_path):
     text = findings.range_section(tmp_path, maxima)
     assert "θ*_range" in text and "| linear | 1 | 10 | 89.4000 | 30.0000 |" in text
     assert len(pd.read_csv(tmp_path / "range.csv")) == 2
+
+
+def test_refit_writes_only_where_it_is_told(tmp_path, capsys):
+    # `python -m arcmax.science.approx MAP` once overwrote the shipped coefficients with a
+    # fit on that one map; the output file is now required.
+    shipped = approx.COEFFICIENTS_FILE.read_bytes()
+    with pytest.raises(SystemExit) as stop:
+        approx.main([str(tmp_path / "map.parquet")])
+    assert stop.value.code == 2
+    assert "-o/--out" in capsys.readouterr().err
+    assert approx.COEFFICIENTS_FILE.read_bytes() == shipped

@@ -236,14 +236,24 @@ def fit_map(table) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Fit the shipped coefficients: ``python -m arcmax.science.approx MAP ... [-o OUT]``."""
+    """Refit the coefficients: ``python -m arcmax.science.approx MAP ... -o OUT``.
+
+    ``OUT`` is required: the shipped file (:data:`COEFFICIENTS_FILE`) was fitted on three maps
+    (see :func:`arcmax.science.engine_map.main`), and a fit on fewer would be worse; replacing
+    it is a deliberate copy, not this command's default.
+    """
     import argparse
 
     import pandas as pd
 
     ap = argparse.ArgumentParser(description="Fit approx_theta_max's coefficients on a map.")
     ap.add_argument("maps", nargs="+", help="Parquet tables with p, beta, theta_max_deg")
-    ap.add_argument("-o", "--out", default=str(COEFFICIENTS_FILE))
+    ap.add_argument(
+        "-o",
+        "--out",
+        required=True,
+        help=f"the JSON file to write (the shipped coefficients are {COEFFICIENTS_FILE.name})",
+    )
     args = ap.parse_args(argv)
     tables = []
     for path in args.maps:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -187,6 +188,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.offset_p:
             ps = np.round(0.25 + (2 * np.arange(15) + 1) / 24, 12)
         table = compute(ps, betas, progress=log)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     pd.DataFrame(table).to_parquet(args.out, index=False)
     return 0
 

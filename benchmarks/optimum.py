@@ -1,7 +1,8 @@
 """Optimum benchmark: the batched optimum against a 180-angle sweep and the old scalar loop.
 
 Run as ``uv run python benchmarks/optimum.py`` (the lead, on a quiet machine) or with
-``--small`` (fewer points, one repetition: a minute or so on a busy 2-core machine).  For each
+``--small`` (fewer points, one repetition: a minute or so on a busy 2-core machine; it writes
+no record unless ``-o FILE`` is given, so as not to overwrite the full one).  For each
 model (``power`` at p = 0.5 and 1.5) it takes ``N`` points of one ``(model, p)`` with
 ``beta = n`` log-spaced from 1e-3 to 1e3 (``v0 = g = 1``) and measures, in one run, the time
 per point of
@@ -96,7 +97,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--small", action="store_true", help="100 points, 20 scalar, 1 run")
     parser.add_argument("--points", type=int, help="points per (model, p); default 1000")
     parser.add_argument("--repeat", type=int, help="best of this many runs; default 3")
-    parser.add_argument("-o", "--output", default=str(Path(__file__).with_suffix(".json")))
+    parser.add_argument(
+        "-o",
+        "--output",
+        help="the record to write; default benchmarks/optimum.json, none with --small (which"
+        " would overwrite it)",
+    )
     args = parser.parse_args(argv)
     points = args.points or (100 if args.small else 1000)
     repeat = args.repeat or (1 if args.small else 3)
@@ -132,8 +138,12 @@ def main(argv: list[str] | None = None) -> int:
         "processor": platform.processor(),
         "cases": rows,
     }
-    Path(args.output).write_text(json.dumps(result, indent=2) + "\n")
-    print(f"wrote {args.output}")
+    output = args.output or (None if args.small else str(Path(__file__).with_suffix(".json")))
+    if output is None:
+        print("--small: no record written (-o FILE keeps one)")
+    else:
+        Path(output).write_text(json.dumps(result, indent=2) + "\n")
+        print(f"wrote {output}")
     return 0
 
 

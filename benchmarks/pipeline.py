@@ -1,11 +1,11 @@
 """Pipeline benchmark: whole studies from clean, against the engine alone on the same points.
 
 Run as ``uv run python benchmarks/pipeline.py`` (about 10^2, 10^3, 10^4 and 10^5 points, plus
-the paper's study), or small with ``--max-points 1000``, after ``uv sync --compile-bytecode``
-(recorded as ``bytecode``: without it every job compiles its imports afresh), in the default
-environment: that sync leaves out the cluster group, whose executor plugins Snakemake would
-import at every start (the plugins present are recorded as ``snakemake_plugins``).  For each study,
-in one run on this machine:
+the paper's study), or small with ``--max-points 1000`` (no record unless ``--output FILE``),
+after ``uv sync --compile-bytecode`` (recorded as ``bytecode``: without it every job compiles
+its imports afresh), in the default environment: that sync leaves out the cluster group,
+whose executor plugins Snakemake would import at every start (the plugins present are recorded
+as ``snakemake_plugins``).  For each study, in one run on this machine:
 
 - a copy of the workflow (``Snakefile``, ``workflow/``, ``config/``, ``profiles/``,
   ``uv.lock``) in a temporary folder, and a study of power-law drag over ``p`` x ``n`` (``v0 =
@@ -296,7 +296,12 @@ def main() -> None:
         "--p-min", type=float, default=0.25, help="smallest exponent of the studies (<= 4)"
     )
     parser.add_argument("--no-paper", action="store_true", help="skip the paper study")
-    parser.add_argument("--output", type=Path, default=REPO / "benchmarks" / "pipeline.json")
+    parser.add_argument(
+        "--output",
+        type=Path,
+        help="the record to write; default benchmarks/pipeline.json for a full run (all sizes"
+        " and the paper study), none for a partial one, which would overwrite it",
+    )
     parser.add_argument("--engine-only", help=argparse.SUPPRESS)  # internal: engine_only()
     args = parser.parse_args()
     if args.engine_only:
@@ -334,7 +339,14 @@ def main() -> None:
         "results": results,
     }
     record.update(scaling([r for r in results if "points" in r]))
-    args.output.write_text(json.dumps(record, indent=2) + "\n")
+    output = args.output
+    if output is None and args.max_points >= SIZES[-1][0] and not args.no_paper:
+        output = REPO / "benchmarks" / "pipeline.json"
+    if output is None:
+        print("a partial run: no record written (--output FILE keeps one)")
+    else:
+        output.write_text(json.dumps(record, indent=2) + "\n")
+        print(f"wrote {output}")
     print(
         "\n| study | points | jobs | DAG s | wall s | ms/point | engine s (1 thread) | ratio "
         "| engine s (default threads) | ratio | peak MB |"
@@ -342,14 +354,21 @@ def main() -> None:
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in results:
         peak = max((v["max_rss_mb"] for v in r["per_rule"].values()), default=math.nan)
+        ms = 1e3 * r["s_per_point"] if "s_per_point" in r else None
         print(
             f"| {r['study']} | {r.get('points', '-')} | {r['jobs'].get('total', 0)} | "
-            f"{r['dry_run_s']:.1f} | {r['wall_s']:.1f} | "
-            f"{1e3 * r.get('s_per_point', math.nan):.1f} | {r.get('engine_only_s', math.nan):.1f}"
-            f" | {r.get('pipeline_over_engine', math.nan):.2f}"
-            f" | {r.get('engine_only_default_threads_s', math.nan):.1f}"
-            f" | {r.get('pipeline_over_engine_default_threads', math.nan):.2f} | {peak:.0f} |"
+            f"{r['dry_run_s']:.1f} | {r['wall_s']:.1f} | {_cell(ms, '.1f')} | "
+            f"{_cell(r.get('engine_only_s'), '.1f')} | "
+            f"{_cell(r.get('pipeline_over_engine'), '.2f')} | "
+            f"{_cell(r.get('engine_only_default_threads_s'), '.1f')} | "
+            f"{_cell(r.get('pipeline_over_engine_default_threads'), '.2f')} | "
+            f"{_cell(peak, '.0f')} |"
         )
+
+
+def _cell(value: float | None, spec: str) -> str:
+    """A table cell: the value in ``spec``, or "-" where a study has none (NaN or missing)."""
+    return "-" if value is None or not math.isfinite(value) else format(value, spec)
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ grid:
   n: [1.0]                             # drag strength, >= 0 (1/s for linear, 1/m for quadratic)
   v0: [1.0]                            # launch speed, m/s, > 0
   # beta: [1.0]                        # drag number n v0^p / g >= 0, instead of n
-  # p: [1.5, 3.0]                      # exponents of model power, > 0
+  # p: [1.5, 3.0]                      # exponents of model power, 0.25 to 4
 
 # The swept launch angles in degrees: start, start + step, ..., stop (stop included).
 # The paper's grid, 0.01 pi to 0.45 pi in steps of 0.005 pi, is 1.8 to 81 degrees by 0.9.

@@ -46,7 +46,7 @@ CASES = {
     "string_n": ["grid.n[0]", "'fast'", "must be a number"],
     "string_g": ["g = 'one'", "must be a number"],
     "string_angle": ["angles.start", "'small'", "must be a number"],
-    "power_without_p": ["grid.p is missing", "'power'", "p > 0"],
+    "power_without_p": ["grid.p is missing", "'power'", "0.25 <= p <= 4"],
     "power_p_zero": ["grid.p[0]", "0.0", "> 0"],
     "power_p_negative": ["grid.p[0]", "-1.5", "> 0"],
     "angles_above_90": ["angles.stop", "91.8", "<= 90"],

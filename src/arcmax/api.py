@@ -66,7 +66,7 @@ def sweep(
     g : float, default 1
         Gravity, m/s^2 (> 0).
     p : float, optional
-        Drag exponent for ``model="power"`` (> 0).
+        Drag exponent for ``model="power"``, ``0.25 <= p <= 4`` (:data:`arcmax.params.P_RANGE`).
 
     Returns
     -------

@@ -144,7 +144,7 @@ properties:
       p:
         type: [array, object]
         description: >-
-          Velocity exponents p > 0 of model power (the engine promises p in arcmax.params.P_RANGE).  Either a list of values or a range mapping {start, stop, num, scale}
+          Velocity exponents of model power, 0.25 <= p <= 4 (arcmax.params.P_RANGE).  Either a list of values or a range mapping {start, stop, num, scale}
           (num values from start to stop, both included).
         items:
           type: number

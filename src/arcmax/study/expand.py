@@ -13,6 +13,7 @@ from arcmax.models import (
     MODEL_EXPONENTS,
     MODELS,
     MODELS_WITH_DRAG,
+    P_RANGE,
 )
 from arcmax.study.canonical import CANONICAL_DIGITS, canonical_float, canonical_number
 from arcmax.study.config import _load_yaml, _show
@@ -126,7 +127,10 @@ def _grid_points(
     free = [m for m in models if m in FREE_EXPONENT_MODELS]
     if free and not axes["p"]:
         shown = "is missing" if axes["p"] is None else "= []"
-        raise ConfigError(f"grid.p {shown}: model {free[0]!r} needs at least one exponent p > 0")
+        raise ConfigError(
+            f"grid.p {shown}: model {free[0]!r} needs at least one exponent p, "
+            f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
+        )
     if strength == "beta" and drag:
         from arcmax import params
 
@@ -334,7 +338,10 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
                 f"{fixed!r}; leave p empty or use model {FREE_MODEL!r}"
             )
         if fixed is None and not p_given[i]:
-            raise ConfigError(f"{where} row {row}: p is missing: model {model!r} needs p > 0")
+            raise ConfigError(
+                f"{where} row {row}: p is missing: model {model!r} needs p, "
+                f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
+            )
         drag = model in MODELS_WITH_DRAG
         if drag and not n_given[i]:
             raise ConfigError(f"{where} row {row}: n is missing: model {model!r} needs n >= 0")

@@ -35,5 +35,6 @@ fit:
   degrees: [3, 5, 8]
 
 plots:
-  # The single-point figures show the paper's beta = 1 at p = 1 (n = 1, v0 = 1).
+  # The single-point figures show beta = 1 (n = 1, v0 = 1) at three exponents: the first,
+  # the middle and the last value of p (0.25, 2.125 and 4).
   featured: {n: 1.0, v0: 1.0}

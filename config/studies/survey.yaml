@@ -18,7 +18,7 @@ grid:
   # n: {start: 0.01, stop: 100, num: 5, scale: log}).
   n: [0.01, 0.1, 1.0, 10.0, 100.0]
   # Three launch speeds, m/s.  With p = 3 and n = 100 the largest beta is 100 * 2^3 = 800,
-  # inside the engine's promised range beta <= 1000.
+  # well inside the engine's promised range beta <= 1e6.
   v0: [0.5, 1.0, 2.0]
   # Exponents of model power.
   p: [0.5, 1.5, 3.0]

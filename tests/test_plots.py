@@ -209,6 +209,8 @@ def test_maxima_html_shows_units_and_caps_rows():
     maxima = _synthetic_maxima(3, 3)
     page = maxima_html(maxima, "Maxima")
     assert "<table id='maxima'>" in page and "degrees" in page
+    # The units row is the column table's (n's for every model, power's included).
+    assert "m^(1-p) s^(p-2) in general" in page
     big = _synthetic_maxima(40, 40)
     page = maxima_html(big)
     assert page.count("<tr>") == HTML_MAX_ROWS + 2 and f"of {len(big)} rows" in page

@@ -16,8 +16,6 @@ def column_unit(name: str) -> str:
     """The unit of a maxima column, short: ``degrees``, ``m``, ``s``, ``-``."""
     from arcmax.data.columns import column
 
-    if name == "n":
-        return "SI (1/s linear, 1/m quadratic)"
     entry = column(name)
     return entry.unit.split(" (")[0] if entry else "-"
 

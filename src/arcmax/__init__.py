@@ -1,9 +1,12 @@
 """arcmax: the launch angle that maximises a projectile's arc length.
 
-The public API is :func:`sweep` (flight quantities over launch angles), :func:`optimum` (the
-maximising angle), :func:`optima` (the same for many points at once) and :func:`trajectory`
-(sampled paths for figures).  They are imported on
-first use, so that ``import arcmax.core`` or ``arcmax.io`` stays light for pipeline jobs; so is
+The public API is :func:`sweep` (flight quantities over launch angles, a table) and
+:func:`sweep_arrays` (the same columns as NumPy arrays), :func:`optimum` (the maximising
+angle) and :func:`optima` (the same for many points at once), :func:`trajectory` (sampled
+paths for figures), :func:`weak_drag` (the optimum's expansion in a weak drag) and
+:func:`approx_theta_max` (a fitted formula for the optimum), with :data:`MODELS` (the drag
+models' names) and :data:`SWEEP_COLUMNS` (a sweep's columns).  They are imported on first
+use, so that ``import arcmax.core`` or ``arcmax.io`` stays light for pipeline jobs; so is
 ``__version__``, read from the installed package's metadata (``importlib.metadata`` alone
 costs a pipeline job ~0.06 s to import).
 """

@@ -247,3 +247,25 @@ def test_trajectory_frames_leave_arcmax_trajectory_the_function():
         "print(len(arcmax.trajectory('linear', [0.5], n=1.0, samples=3)))\n"
     )
     assert run_fresh_python(code).split() == ["3"]
+
+
+def test_map_columns_interpolate_each_exponent_within_its_own_betas():
+    # Fig. 11 on a grid whose exponents have different betas (n x v0): each exponent's
+    # theta* is interpolated in log10 beta onto one grid, masked outside its own betas.
+    import pandas as pd
+
+    from arcmax.plots.summary import MAP_ROWS, _columns_on_one_grid
+
+    rows = []
+    for p, (lo, hi) in {0.5: (-2.0, 1.0), 2.0: (-1.0, 2.0), 3.0: (-1.5, 2.5)}.items():
+        for log_beta in np.linspace(lo, hi, 7):
+            rows.append({"p": p, "beta_key": 10.0**log_beta, "theta_max_deg": 60 + p * log_beta})
+    ps, logs, values = _columns_on_one_grid(pd.DataFrame(rows))
+    assert list(ps) == [0.5, 2.0, 3.0] and values.shape == (MAP_ROWS, 3)
+    assert logs[0] == pytest.approx(-2.0) and logs[-1] == pytest.approx(2.5)
+    for j, (p, lo, hi) in enumerate([(0.5, -2.0, 1.0), (2.0, -1.0, 2.0), (3.0, -1.5, 2.5)]):
+        inside = (logs >= lo - 1e-12) & (logs <= hi + 1e-12)
+        np.testing.assert_allclose(values[inside, j], 60 + p * logs[inside], rtol=1e-13)
+        assert values.mask[~inside, j].all() and not values.mask[inside, j].any()
+    one = pd.DataFrame([*rows[:7], {"p": 4.0, "beta_key": 1.0, "theta_max_deg": 65.0}])
+    assert _columns_on_one_grid(one) is None  # an exponent with one beta: triangulated

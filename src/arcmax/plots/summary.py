@@ -20,6 +20,7 @@ import pandas as pd
 from matplotlib.colors import LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patheffects import withStroke
 
 from arcmax.models import FREE_EXPONENT_MODELS
 from arcmax.plots.labels import fixed_stem, medium_name, set_title, wrap
@@ -289,10 +290,15 @@ def map_applicable(maxima: pd.DataFrame) -> bool:
 def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
     """Fig. 11: theta* over (p, log10 beta) as a colour map with labelled contours.
 
-    The points with drag are averaged per (p, beta) (theta* depends on nothing else); on a
-    full rectangular grid the map is drawn with :func:`~matplotlib.axes.Axes.contourf`,
-    otherwise by linear interpolation on a Delaunay triangulation.  The contour at the vacuum
-    optimum (56.4658 degrees) is drawn bold and labelled; dashed lines mark p = 1 and p = 2.
+    The points with drag are averaged per (p, beta) (theta* depends on nothing else).  On a
+    full rectangular grid the map is drawn with :func:`~matplotlib.axes.Axes.contourf`.  Where
+    each exponent has its own betas (a grid in ``n`` with several ``v0``), each exponent's
+    theta* is interpolated linearly in ``log10 beta`` onto one grid of :data:`MAP_ROWS` values
+    within that exponent's betas (:func:`_columns_on_one_grid`), and contoured as a grid:
+    interpolating across exponents whose betas do not line up would zig-zag the contours.
+    Otherwise (exponents with a single beta) the map is linear interpolation on a Delaunay
+    triangulation.  The contour at the vacuum optimum (56.4658 degrees) is drawn bold and
+    labelled; dashed lines mark p = 1 and p = 2.
     """
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)].copy()
     media["beta_key"] = _rounded(media["beta"])
@@ -307,15 +313,22 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
     if len(levels) < 2:
         levels = np.linspace(lo - 0.5, hi + 0.5, 3)
     regular = len(cell) == len(ps) * len(betas)
-    if regular:
-        grid = cell.pivot(index="beta_key", columns="p", values="theta_max_deg")
-        gx, gy = np.meshgrid(grid.columns.to_numpy(), np.log10(grid.index.to_numpy()))
-        filled = ax.contourf(gx, gy, grid.to_numpy(), levels=levels, cmap="viridis")
-        lines = ax.contour(gx, gy, grid.to_numpy(), levels=levels, colors="k", linewidths=0.4)
-        vac = ax.contour(gx, gy, grid.to_numpy(), levels=[theta0], colors="white", linewidths=2.0)
-        below = ax.contourf(
-            gx, gy, grid.to_numpy(), levels=[-1.0, theta0], colors="none", hatches=["////"]
-        )
+    columns = None if regular else _columns_on_one_grid(cell)
+    if regular or columns is not None:
+        if regular:
+            grid = cell.pivot(index="beta_key", columns="p", values="theta_max_deg")
+            gp, glog, gz = (
+                grid.columns.to_numpy(),
+                np.log10(grid.index.to_numpy()),
+                grid.to_numpy(),
+            )
+        else:
+            gp, glog, gz = columns
+        gx, gy = np.meshgrid(gp, glog)
+        filled = ax.contourf(gx, gy, gz, levels=levels, cmap="viridis")
+        lines = ax.contour(gx, gy, gz, levels=levels, colors="k", linewidths=0.4)
+        vac = ax.contour(gx, gy, gz, levels=[theta0], colors="white", linewidths=2.0)
+        below = ax.contourf(gx, gy, gz, levels=[-1.0, theta0], colors="none", hatches=["////"])
     else:
         filled = ax.tricontourf(x, y, z, levels=levels, cmap="viridis")
         lines = ax.tricontour(x, y, z, levels=levels, colors="k", linewidths=0.4)
@@ -351,6 +364,8 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
                 fontsize=8,
                 color="white",
                 rotation=90,
+                # Outlined: legible over the map's colours and over the blank beyond its data.
+                path_effects=[withStroke(linewidth=2.0, foreground="0.2")],
             )
     bar = fig.colorbar(filled, ax=ax, pad=0.01)
     bar.set_label("maximising angle θ* (degrees)")
@@ -365,6 +380,36 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
         axes=ax,
     )
     return fig
+
+
+#: Rows of the common log10(beta) grid onto which Fig. 11 interpolates each exponent's betas.
+MAP_ROWS = 241
+
+
+def _columns_on_one_grid(cell: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, Any] | None:
+    """Each exponent's theta* on one ``log10 beta`` grid, for Fig. 11's contours.
+
+    ``cell`` holds ``p``, ``beta_key`` and ``theta_max_deg``, one row per (p, beta).  Each
+    exponent's theta* is interpolated linearly in ``log10 beta`` onto :data:`MAP_ROWS` values
+    spanning all betas, and masked outside that exponent's own betas (nothing is
+    extrapolated).  Returns ``(ps, log10 betas, masked theta* [beta, p])``, or ``None`` when
+    there are fewer than two exponents or one has fewer than two betas.
+    """
+    ps = np.unique(cell["p"].to_numpy())
+    logs = np.log10(cell["beta_key"].to_numpy())
+    if len(ps) < 2:
+        return None
+    grid = np.linspace(logs.min(), logs.max(), MAP_ROWS)
+    values = np.full((MAP_ROWS, len(ps)), np.nan)
+    for j, p in enumerate(ps):
+        mine = cell["p"].to_numpy() == p
+        if mine.sum() < 2:
+            return None
+        order = np.argsort(logs[mine])
+        x, z = logs[mine][order], cell["theta_max_deg"].to_numpy()[mine][order]
+        inside = (grid >= x[0]) & (grid <= x[-1])
+        values[inside, j] = np.interp(grid[inside], x, z)
+    return ps, grid, np.ma.masked_invalid(values)
 
 
 #: Columns of the range optimum in the maxima table (from the pipeline).

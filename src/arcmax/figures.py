@@ -133,7 +133,7 @@ FIGURES: tuple[FigureDef, ...] = (
         "fig7",
         r"fig7_arc_length_together",
         "Figure 7",
-        "arc length against launch angle, all media",
+        "arc length against launch angle, all media with drag",
         "The paper's Figure 7. Arc length (m) against launch angle (rad) of every featured "
         "medium on one axes, one dot per swept angle (linear red, quadratic purple, power "
         "shades of green).",

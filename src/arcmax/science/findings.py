@@ -133,8 +133,8 @@ def weak_drag_section(out: Path, plt) -> tuple[str, list[dict]]:
         ax.annotate(f"p_c = {r:.6f}", (r, 0), xytext=(6, 8), textcoords="offset points")
     ax.set(
         xlabel="drag exponent p",
-        ylabel="c1 (deg per unit beta)",
-        title="Weak drag: theta* = 56.4658° + c1 beta + c2 beta² + …",
+        ylabel="c1 (° per unit β)",
+        title="Weak drag: θ* = 56.4658° + c1 β + c2 β² + …",
     )
     ax.legend(loc="lower right")
     _save_png(fig, out / "weak_drag_c1.png")
@@ -186,16 +186,16 @@ def _asymptotics_figure(data: dict, laws: list[dict], path: Path, plt) -> None:
     low.axhline(1e-7, color="0.5", ls=":", lw=1)
     low.annotate("engine resolution (~1e-7°)", (0.6, 1.3e-7), color="0.4", fontsize=8)
     low.set(
-        xlabel="beta",
-        ylabel="90° − theta* (deg)",
+        xlabel="β",
+        ylabel="90° − θ* (deg)",
         ylim=(1e-12, 100),
-        title="p < 2: theta* → 90° (dots engine, lines near-vertical law)",
+        title="p < 2: θ* → 90° (dots engine, lines near-vertical law)",
     )
     low.legend(fontsize=8, loc="lower left")
     high.axhline(90.0, color="0.5", ls=":", lw=1)
     high.set(
-        xlabel="beta",
-        ylabel="theta* (deg)",
+        xlabel="β",
+        ylabel="θ* (deg)",
         title="p ≥ 2: dots engine, lines fitted law, dashed its limit",
     )
     high.legend(fontsize=8, loc="center right")

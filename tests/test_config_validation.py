@@ -103,6 +103,10 @@ CASES = {
     "featured_n_and_beta": ["plots.featured = {n: 1.0, beta: 1.0, v0: 1.0}", "exactly one"],
     # Issue 11 §4: angles that the 12-digit spelling cannot tell apart.
     "angles_round_to_duplicates": ["angles.step = 1e-11", "both 45.0", "step >= 1e-10"],
+    # Inputs with no effect, refused as the CLI and the sheet's p on a linear row are.
+    "p_without_power": ["grid.p = [1.5, 3.0]", "(linear, quadratic)", "add model 'power'"],
+    "sheet_vacuum_with_n": ["row 2: n = 0.5", "'vacuum' has no drag", "empty or 0"],
+    "sheet_negative_n": ["row 1: n = -1.0: must be >= 0"],
 }
 
 

@@ -131,6 +131,12 @@ def _grid_points(
             f"grid.p {shown}: model {free[0]!r} needs at least one exponent p, "
             f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
         )
+    if axes["p"] and not free:
+        raise ConfigError(
+            f"grid.p = {_show(grid['p'])}: no model of grid.model ({', '.join(models)}) takes "
+            f"an exponent, so p would have no effect; remove grid.p, or add model "
+            f"{FREE_MODEL!r} to grid.model"
+        )
     if strength == "beta" and drag:
         from arcmax import params
 
@@ -309,7 +315,7 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
                 if bad.any():
                     i = int(np.flatnonzero(bad)[0])
                     raise ConfigError(
-                        f"{where} row {i + 1}: {col} = {numbers[i]!r}: "
+                        f"{where} row {i + 1}: {col} = {float(numbers[i])!r}: "
                         + words.format(b=rule[kind])
                     )
         columns[col] = (given, numbers)
@@ -337,6 +343,13 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
                 f"{where} row {row}: p = {float(p_values[i])!r}: model {model!r} has p = "
                 f"{fixed!r}; leave p empty or use model {FREE_MODEL!r}"
             )
+        if model not in MODELS_WITH_DRAG:  # vacuum: no drag, so neither n nor p may be set
+            for name, given, value in (("n", n_given, n_values), ("p", p_given, p_values)):
+                if given[i] and value[i] != 0:
+                    raise ConfigError(
+                        f"{where} row {row}: {name} = {float(value[i])!r}: model {model!r} has "
+                        f"no drag; leave {name} empty or 0"
+                    )
         if fixed is None and not p_given[i]:
             raise ConfigError(
                 f"{where} row {row}: p is missing: model {model!r} needs p, "

@@ -351,6 +351,43 @@ def test_shard_numbers_are_the_per_point_engine_and_optimum() -> None:
         assert optima.column("range_max")[i].as_py() == pytest.approx(far["range"], rel=1e-13)
 
 
+def test_a_beta_grid_keeps_its_configured_betas(tmp_path: Path) -> None:
+    """A grid in beta: the data's beta column is the configured beta, to the bit.
+
+    Each point's n is derived from its beta (n = beta g / v0^p) and rounded to 12 digits, so
+    n v0^p / g gives beta back only to ~1e-12: in tests/configs/beta_grid.yaml for 70 of its 81
+    points.  Filtering the maxima on a configured beta must still find every point of it.
+    """
+    import yaml
+    from workflow_helpers import make_project
+
+    from arcmax.study import canonical_number, load_study
+
+    project = make_project(tmp_path / "p")
+    done = run_snakemake(
+        project,
+        "--cores",
+        "2",
+        "results/betas/maxima.parquet",
+        configfile="tests/configs/beta_grid.yaml",
+    )
+    assert done.returncode == 0, (done.stdout + done.stderr)[-3000:]
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    config.update(yaml.safe_load((REPO / "tests" / "configs" / "beta_grid.yaml").read_text()))
+    study = load_study(config, REPO / "workflow" / "schemas" / "config.schema.yaml")
+    assert sum(pt.beta(study.g) != b for pt, b in zip(study.points, study.betas, strict=True))
+    want = {pt.key: b for pt, b in zip(study.points, study.betas, strict=True)}
+    maxima = pd.read_parquet(project / "results" / "betas" / "maxima.parquet")
+    got = {
+        f"{m}/{canonical_number(n)}/{canonical_number(v0)}/{canonical_number(p)}": b
+        for m, n, v0, p, b in maxima[["model", "n", "v0", "p", "beta"]].itertuples(index=False)
+    }
+    assert got == want
+    assert (maxima.beta == 1.0).sum() == 3 * 3  # beta = 1: 3 media x 3 launch speeds
+    sweeps = pd.read_parquet(project / "results" / "betas" / "sweeps")
+    assert set(sweeps.beta) == set(study.betas)
+
+
 def test_maxima_flag_a_refined_optimum_beaten_by_the_grid() -> None:
     """A refined optimum with less arc length than a swept angle is reported, not hidden."""
     from arcmax.data.tables import check_maxima

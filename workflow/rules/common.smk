@@ -83,6 +83,8 @@ EXPECTED = STUDY.expected_shards()
 SWEEPS = [STUDY.sweep_path(key) for key in SHARDS]
 OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
+# A grid in beta: each point's configured beta (the data's beta column); empty otherwise.
+BETA_OF = dict(zip(STUDY.points, STUDY.betas, strict=True)) if STUDY.betas else {}
 #: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took
 #: 0.02-0.04 s a point when this was set and take 2-3 ms now (benchmarks/pipeline.json); 0.06
 #: is kept as a wide margin for slow or shared cluster nodes.  Memory: the
@@ -110,7 +112,12 @@ def _shard(wildcards):
 
 
 def get_shard_points(wildcards):
-    """The shard's points as [n, v0, p] (a param, so a changed point reruns its shard)."""
+    """The shard's points as [n, v0, p] (a param, so a changed point reruns its shard), with
+    the configured beta as a fourth value where the grid is in beta (the data's beta column:
+    the point's n was derived from it and rounded, so n v0^p / g is not it to the bit).
+    """
+    if BETA_OF:
+        return [[pt.n, pt.v0, pt.p, BETA_OF[pt]] for pt in _shard(wildcards)]
     return [[pt.n, pt.v0, pt.p] for pt in _shard(wildcards)]
 
 

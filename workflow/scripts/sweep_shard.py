@@ -16,7 +16,9 @@ def main(smk) -> None:
     from arcmax.study import make_point
 
     model, shard = smk.wildcards.model, smk.wildcards.shard
-    points = [make_point(model, n, v0, p) for n, v0, p in smk.params.points]
+    # [n, v0, p], and the configured beta as a fourth value where the grid is in beta.
+    points = [make_point(model, *row[:3]) for row in smk.params.points]
+    betas = [row[3] for row in smk.params.points] if smk.params.points[0][3:] else None
     angles = smk.params.angles_deg
     print(
         f"shard {model}/{shard}: {len(points)} points x {len(angles)} angles, g = {smk.params.g!r}"
@@ -35,6 +37,7 @@ def main(smk) -> None:
         smk.output.sweep,
         smk.output.optima,
         progress=progress,
+        betas=betas,
     )
     print("done")
 

@@ -77,7 +77,11 @@ COLUMNS: dict[str, Column] = _table(
     Column("g", "double", "m/s^2", "gravitational acceleration"),
     Column("p", "double", "-", "velocity exponent of the drag (0 vacuum, 1 linear, 2 quadratic)"),
     Column(
-        "beta", "double", "- (n v0^p / g)", "drag number n v0^p / g; theta* depends on beta alone"
+        "beta",
+        "double",
+        "- (n v0^p / g)",
+        "drag number n v0^p / g (for a grid given in beta, the configured value, from which n "
+        "was derived); theta* depends on beta alone",
     ),
     # The flight at one launch angle (a sweep row), or at the optimum.
     Column("theta_rad", "double", "rad", "launch angle"),

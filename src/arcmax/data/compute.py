@@ -134,6 +134,7 @@ def compute_shard(
     g: float,
     angles_deg: Sequence[float],
     progress: Callable[[int, int], None] | None = None,
+    betas: Sequence[float] | None = None,
 ) -> tuple[pa.Table, pa.Table]:
     """Sweep and optimise a shard's points; return the sweep and optima tables.
 
@@ -141,7 +142,9 @@ def compute_shard(
     engine (:func:`_flights`, one call per block), then all at once to :func:`_optima` (one
     optimiser call per objective).  Rows are in the order of ``points`` (sorted by n, v0, p),
     then angle.  ``progress(done, total)`` is called after each sweep block but the last
-    (points swept) and once the optima are done.
+    (points swept) and once the optima are done.  ``betas``, one per point, is the ``beta``
+    column where the grid was given in beta (the configured values, of which each point's
+    ``n`` was derived and rounded); without it the column is ``n v0^p / g``.
     """
     import numpy as np
 
@@ -154,7 +157,12 @@ def compute_shard(
     n = np.array([pt.n for pt in points])
     v0 = np.array([pt.v0 for pt in points])
     p = np.array([pt.p for pt in points])
-    beta = np.array([pt.beta(g) for pt in points])
+    if betas is None:
+        beta = np.array([pt.beta(g) for pt in points])
+    elif len(betas) == count:
+        beta = np.array(betas, dtype=np.float64)
+    else:
+        raise ValueError(f"shard {model}/{shard}: {len(betas)} betas for {count} points")
     sweep = {name: np.empty(count * nang) for name in SWEEP_SHARD_COLUMNS}
     best = {name: np.empty(count) for name in OPTIMA_SHARD_COLUMNS}
     for name, values in (("n", n), ("v0", v0), ("p", p), ("beta", beta)):
@@ -194,8 +202,9 @@ def write_shard(
     sweep_path: str | os.PathLike[str],
     optima_path: str | os.PathLike[str],
     progress: Callable[[int, int], None] | None = None,
+    betas: Sequence[float] | None = None,
 ) -> None:
-    """Compute and write one shard's sweep and optima files."""
-    sweep, optima = compute_shard(model, shard, points, g, angles_deg, progress)
+    """Compute and write one shard's sweep and optima files (``betas``: :func:`compute_shard`)."""
+    sweep, optima = compute_shard(model, shard, points, g, angles_deg, progress, betas)
     write_shard_table(sweep, sweep_path, POINTS_PER_ROW_GROUP * len(angles_deg))
     write_shard_table(optima, optima_path, max(1, len(points)))

@@ -107,6 +107,13 @@ CASES = {
     "p_without_power": ["grid.p = [1.5, 3.0]", "(linear, quadratic)", "add model 'power'"],
     "sheet_vacuum_with_n": ["row 2: n = 0.5", "'vacuum' has no drag", "empty or 0"],
     "sheet_negative_n": ["row 1: n = -1.0: must be >= 0"],
+    # Shard ids have four digits: at most 8192 shards a model.
+    "shards_too_many": [
+        "shard_size = 1",
+        "9000 points",
+        "16384 shards",
+        "shard_size must be >= 2",
+    ],
 }
 
 
@@ -299,6 +306,18 @@ def _study(overlay: dict, **kwargs):
 
 def _grid(**axes) -> dict:
     return {"grid": {"model": ["linear"], "v0": [1.0], **axes}}
+
+
+def test_shard_count_limit_is_the_four_digit_ids() -> None:
+    # 8192 shards of one model (ids 0000-8191) are allowed, one more doubling is refused
+    # (tests/configs/bad/shards_too_many.yaml), and the smallest shard_size the message
+    # names is allowed.
+    study = _study({**_grid(n={"start": 0, "stop": 1, "num": 8192}), "shard_size": 1})
+    ids = [int(k) for _, k in study.shards]  # the non-empty ones of 8192
+    assert len(ids) > 4096 and max(ids) <= 8191 and max(ids) > 8000
+    with pytest.raises(ConfigError, match="shard_size must be >= 2"):
+        _study({**_grid(n={"start": 0, "stop": 1, "num": 8193}), "shard_size": 1})
+    assert _study({**_grid(n={"start": 0, "stop": 1, "num": 8193}), "shard_size": 2})
 
 
 def test_range_axes_are_exact_at_the_ends_and_canonical() -> None:

@@ -25,8 +25,8 @@ properties:
     type: integer
     description: >-
       Grid points per sweep job, as a target: each model's points are hashed into a power of
-      two of shards at or above points / shard_size.  Lower it for more, smaller jobs (e.g.
-      on a cluster).
+      two of shards at or above points / shard_size, at most 8192 a model (four-digit shard
+      ids).  Lower it for more, smaller jobs (e.g. on a cluster).
     minimum: 1
     default: 800
   grid:

@@ -19,7 +19,7 @@ from arcmax.study.config import _check_finite, _coerce_numbers, _load_yaml, _sch
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import _grid_points, _read_sheet, _sorted_points
 from arcmax.study.featured import _featured
-from arcmax.study.grid import DEFAULT_SHARD_SIZE, GridPoint, Study
+from arcmax.study.grid import DEFAULT_SHARD_SIZE, GridPoint, Study, shard_count
 from arcmax.study.paths import check_path_lengths
 
 
@@ -196,5 +196,27 @@ def load_study(
         betas=tuple(betas),
         shard_size=int(config.get("shard_size", DEFAULT_SHARD_SIZE)),
     )
+    _check_shard_count(study)
     check_path_lengths(study, base_dir)
     return study
+
+
+#: Most shards of one model: shard ids have four digits (``shard-0000``), and the power of two
+#: at or below 10^4 is 8192.
+MAX_SHARDS_PER_MODEL = 8192
+
+
+def _check_shard_count(study: Study) -> None:
+    """Refuse a ``shard_size`` that would cut a model into more than 8192 shards."""
+    counts: dict[str, int] = {}
+    for pt in study.points:
+        counts[pt.model] = counts.get(pt.model, 0) + 1
+    for model, count in counts.items():
+        shards = shard_count(count, study.shard_size)
+        if shards > MAX_SHARDS_PER_MODEL:
+            least = -(-count // MAX_SHARDS_PER_MODEL)
+            raise ConfigError(
+                f"shard_size = {study.shard_size}: model {model!r} has {count} points, which "
+                f"would make {shards} shards; at most {MAX_SHARDS_PER_MODEL} a model, so "
+                f"shard_size must be >= {least} for this grid"
+            )

@@ -1,5 +1,6 @@
 # Bookkeeping: config validation, the grid, wildcard constraints and the input functions.
 # The logic lives in arcmax.study (tested on its own); this file binds it to the workflow.
+import gc
 import os
 import sys
 
@@ -43,6 +44,12 @@ def _load_study():
     return study
 
 
+# The grid's points and the tables below are millions of small objects at 10^6 points, all
+# kept: the cyclic garbage collector would traverse them again and again as they are built
+# (and as Snakemake builds its DAG over them), for nothing.  So it is off while they are
+# built, and gc.freeze() then leaves them out of every later collection (the dry run of a
+# 3.2 x 10^5-point study: 7.9 s against 10.0-10.8 s).
+gc.disable()
 STUDY = _load_study()
 
 
@@ -85,6 +92,8 @@ OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 # A grid in beta: each point's configured beta (the data's beta column); empty otherwise.
 BETA_OF = dict(zip(STUDY.points, STUDY.betas, strict=True)) if STUDY.betas else {}
+gc.freeze()
+gc.enable()
 #: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took
 #: 0.02-0.04 s a point when this was set and take 2-3 ms now (benchmarks/pipeline.json); 0.06
 #: is kept as a wide margin for slow or shared cluster nodes.  Memory: the

@@ -79,7 +79,7 @@ def _featured(
                 f"plots.featured = {_show(dict(featured_cfg or {}))}: must be the {key} and v0 "
                 "of a grid point with drag"
             )
-    spare = _spare_exponents(chosen)
+    spare = set(_spare_exponents(chosen))  # a set: tested once per point below
     for medium in spare:
         del chosen[medium]
     lost: dict[tuple[str, float], GridPoint] = {}

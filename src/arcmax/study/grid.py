@@ -11,7 +11,7 @@ import hashlib
 import zlib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import Any
 
 from arcmax.models import FREE_EXPONENT_MODELS, MODEL_EXPONENTS, MODELS, MODELS_WITH_DRAG
@@ -28,6 +28,11 @@ from arcmax.study.figure_names import figure_stems
 #: of job time where 32 shards of the old default (500) took 50-54 s.  A study smaller
 #: than one shard is one job per model.
 DEFAULT_SHARD_SIZE = 800
+
+
+#: canonical_number of the values of recent grid points (bounded: a grid sheet's values may
+#: all differ, a grid's repeat along each axis).
+_spelled = lru_cache(maxsize=1 << 16)(canonical_number)
 
 
 @dataclass(frozen=True, order=True)
@@ -69,8 +74,12 @@ class GridPoint:
 
     @cached_property
     def key(self) -> str:
-        """The canonical spelling ``<model>/<n>/<v0>/<p>`` that shards hash (see point_key)."""
-        return "/".join(part.split("=", 1)[1] for part in self.partition.split("/"))
+        """The canonical spelling ``<model>/<n>/<v0>/<p>`` that shards hash (see point_key).
+
+        The values of :attr:`wildcards` joined by ``/``; spelled through a cache of
+        :func:`canonical_number`, as a grid of 10^6 points has only a few thousand values.
+        """
+        return f"{self.model}/{_spelled(self.n)}/{_spelled(self.v0)}/{_spelled(self.p)}"
 
     @property
     def medium_label(self) -> str:

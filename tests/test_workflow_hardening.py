@@ -430,3 +430,43 @@ def test_verify_checks_config_against_data(tmp_path: Path, small_run: Path) -> N
         for line in problems
     ), problems
     assert any("maxima.parquet" in line for line in problems), problems
+
+
+def test_verify_checks_each_shards_rows_and_id(tmp_path: Path, small_run: Path) -> None:
+    """Beyond the checksums (which a tamperer can recompute): a shard whose rows are not its
+    points' (one row dropped), or whose file name is not its id (a shard renamed), fails."""
+    import io
+
+    import pyarrow.parquet as pq
+
+    from arcmax.data.archive import build_archive, verify_archive
+
+    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
+        members = {
+            m.name.split("/", 1)[1]: tar.extractfile(m).read()
+            for m in tar.getmembers()
+            if m.isfile() and not m.name.endswith("manifest.json")
+        }
+    optima = "optima/model=linear/shard-0000.parquet"
+    table = pq.read_table(io.BytesIO(members[optima]))
+    dropped = io.BytesIO()
+    pq.write_table(table.slice(1), dropped)  # the schema keeps its arcmax.* metadata
+    cut = dict(members, **{optima: dropped.getvalue()})
+    build_archive(tmp_path / "cut.tar.gz", "small", cut)
+    problems = verify_archive(tmp_path / "cut.tar.gz")
+    rows = f"has {table.num_rows - 1} rows where its {table.num_rows} points make {table.num_rows}"
+    assert any(line.startswith(f"small/{optima}: ") and rows in line for line in problems), (
+        problems
+    )
+
+    sweep = "sweeps/model=linear/shard-0000.parquet"
+    renamed = {
+        (k.replace("shard-0000", "shard-0001") if k == sweep else k): v for k, v in members.items()
+    }
+    build_archive(tmp_path / "renamed.tar.gz", "small", renamed)
+    problems = verify_archive(tmp_path / "renamed.tar.gz")
+    assert any(
+        "sweeps/model=linear/shard-0001.parquet" in line
+        and "is named shard 0001 but holds shard 0000" in line
+        for line in problems
+    ), problems

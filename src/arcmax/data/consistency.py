@@ -19,7 +19,9 @@ class StudyConsistency:
     folder, with the file's path or bytes); :meth:`problems` then lists every disagreement,
     one line naming the file: a shard whose ``g``, angle grid, model or arcmax version is not
     the config's, points that no shard or several hold, points of no grid point, maxima rows
-    on another ``g``.  Only file footers and five maxima columns are read: bounded memory.
+    on another ``g``, a shard whose row count is not its points' (times the angles, for a
+    sweep) or whose id is not its file name's.  Only file footers and five maxima columns are
+    read: bounded memory.
     """
 
     def __init__(self, config: Mapping[str, Any] | None = None, version: str | None = None):
@@ -27,6 +29,7 @@ class StudyConsistency:
         self.version = version
         self.metas: dict[str, dict[str, str]] = {}
         self.maxima: dict[str, list[Any]] | None = None
+        self.rows: dict[str, int] = {}
         self.read_errors: list[str] = []
         if config is not None:
             self.set_config(config)
@@ -61,12 +64,13 @@ class StudyConsistency:
                 table = pq.read_table(data, columns=["model", "n", "v0", "p", "g"])
                 self.maxima = {c: table.column(c).to_pylist() for c in table.column_names}
             else:
-                schema = pq.read_schema(data)
+                footer = pq.read_metadata(data)  # the footer only: schema metadata and rows
                 self.metas[name] = {
                     k.decode()[len("arcmax.") :]: v.decode()
-                    for k, v in (schema.metadata or {}).items()
+                    for k, v in (footer.metadata or {}).items()
                     if k.startswith(b"arcmax.")
                 }
+                self.rows[name] = footer.num_rows
         except Exception as err:  # any unreadable file is a reported problem
             self.read_errors.append(f"{name}: unreadable ({type(err).__name__}: {err})")
 
@@ -115,6 +119,15 @@ class StudyConsistency:
             except (ValueError, TypeError) as err:
                 wrong.append(f"no readable point list ({err})")
                 keys = []
+            ident = name.rsplit("/", 1)[-1].removeprefix("shard-").removesuffix(".parquet")
+            if meta.get("shard") != ident:
+                wrong.append(f"is named shard {ident} but holds shard {meta.get('shard')}")
+            per_point = len(resolved["angles_deg"]) if table == "sweeps" else 1
+            rows = self.rows.get(name)
+            if rows is not None and rows != len(keys) * per_point:
+                wrong.append(
+                    f"has {rows} rows where its {len(keys)} points make {len(keys) * per_point}"
+                )
             for key in keys:
                 holders[table].setdefault(str(key), []).append(name)
                 if str(key) not in grid:

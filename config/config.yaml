@@ -7,7 +7,9 @@
 # path the study writes fits the file system (checked before any job runs).
 study: paper
 
-# Gravitational acceleration g, m/s^2 (> 0).  The paper sets v0 = g = 1.
+# Gravitational acceleration g, m/s^2 (> 0).  The paper sets v0 = g = 1.  Set it in a config
+# file: Snakemake's --config takes only keys of two characters or more ("--config g=9.81"
+# stops with "Config entry must start with a valid identifier").
 g: 1.0
 
 # The grid of launch problems: the cross product of the axes below.

@@ -107,6 +107,7 @@ CASES = {
     "p_without_power": ["grid.p = [1.5, 3.0]", "(linear, quadratic)", "add model 'power'"],
     "sheet_vacuum_with_n": ["row 2: n = 0.5", "'vacuum' has no drag", "empty or 0"],
     "sheet_negative_n": ["row 1: n = -1.0: must be >= 0"],
+    "study_periodic": ["study = 'runabab", "repeated 20 times", "PeriodicWildcardError"],
     # Shard ids have four digits: at most 8192 shards a model.
     "shards_too_many": [
         "shard_size = 1",

@@ -91,6 +91,19 @@ def _check_study_name(name: str, pattern: str) -> None:
             f"study = {name!r}: must be a plain name: a letter or digit, then letters, digits, "
             "'_' or '-' (the whole name; no spaces, slashes or line breaks)"
         )
+    periodic = _PERIODIC_END.search(name)
+    if periodic:
+        raise ConfigError(
+            f"study = {name!r}: ends in {periodic.group('value')!r} repeated "
+            f"{len(periodic.group(0)) // len(periodic.group('value'))} times, which Snakemake "
+            "takes for a runaway wildcard (PeriodicWildcardError); choose a name that does "
+            "not end in 20 or more repeats"
+        )
+
+
+#: Snakemake's test for a runaway wildcard (snakemake.io.PeriodicityDetector): a value that
+#: ends in a substring repeated 20 times or more (at most 100).
+_PERIODIC_END = re.compile(r"((?P<value>.+)(?P=value){19,99})$")
 
 
 def load_study(

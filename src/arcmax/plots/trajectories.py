@@ -134,15 +134,11 @@ def figure_trajectories_side_by_side(
     xmax = max(_max(f.x) for f in frames)
     aspect = min(max(ymax / xmax, 0.3), 1.5) if xmax > 0 else 0.75  # equal axes: panel shape
     width = max(4.4 * cols, 6.0)
-    # An equal-aspect panel's height, inches: its width is the figure's less the y label and
-    # the gaps (0.45 + 0.17 a column), plus 0.45 a row and 0.4 for the figure (constants
-    # measured under the constrained layout, which leaves 0.1-0.2 inches to spare with them).
-    # Taller, and the slack showed as a band under the title.
-    panel = (width - 0.45 - 0.17 * cols) / cols * aspect
+    panel = (width / cols - 0.75) * aspect  # an equal-aspect panel's height, inches
     fig, axes = plt.subplots(
         rows,
         cols,
-        figsize=(width, (panel + 0.45) * rows + 0.4),
+        figsize=(width, (panel + 0.95) * rows + 0.65),
         sharex=True,
         sharey=True,
         layout="constrained",

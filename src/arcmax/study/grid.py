@@ -59,12 +59,16 @@ class GridPoint:
 
     @property
     def wildcards(self) -> dict[str, str]:
-        """The path components: ``{"model": ..., "n": ..., "v0": ..., "p": ...}``."""
+        """The path components: ``{"model": ..., "n": ..., "v0": ..., "p": ...}``.
+
+        The numbers spelled by :func:`canonical_number`, through a cache: a grid of 10^6
+        points has only a few thousand values.
+        """
         return {
             "model": self.model,
-            "n": canonical_number(self.n),
-            "v0": canonical_number(self.v0),
-            "p": canonical_number(self.p),
+            "n": _spelled(self.n),
+            "v0": _spelled(self.v0),
+            "p": _spelled(self.p),
         }
 
     @cached_property
@@ -74,12 +78,9 @@ class GridPoint:
 
     @cached_property
     def key(self) -> str:
-        """The canonical spelling ``<model>/<n>/<v0>/<p>`` that shards hash (see point_key).
-
-        The values of :attr:`wildcards` joined by ``/``; spelled through a cache of
-        :func:`canonical_number`, as a grid of 10^6 points has only a few thousand values.
-        """
-        return f"{self.model}/{_spelled(self.n)}/{_spelled(self.v0)}/{_spelled(self.p)}"
+        """The canonical spelling ``<model>/<n>/<v0>/<p>`` that shards hash (see point_key):
+        the values of :attr:`wildcards` joined by ``/``."""
+        return "/".join(self.wildcards.values())
 
     @property
     def medium_label(self) -> str:

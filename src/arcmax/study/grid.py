@@ -258,6 +258,12 @@ def point_key(point: GridPoint) -> str:
     return point.key
 
 
+#: Most shards of one model: shard ids have four digits (``shard-0000``, the workflow's
+#: wildcard ``[0-9]{4}``), and the power of two at or below 10^4 is 8192.  Validation refuses
+#: a ``shard_size`` that would need more.
+MAX_SHARDS_PER_MODEL = 8192
+
+
 def shard_count(points_of_model: int, shard_size: int) -> int:
     """Shards of one model: the power of two at or above ``ceil(points / shard_size)``.
 

@@ -9,6 +9,7 @@ sheet, paths that fit the file system.
 from __future__ import annotations
 
 import re
+from collections import Counter
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -19,7 +20,13 @@ from arcmax.study.config import _check_finite, _coerce_numbers, _load_yaml, _sch
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import _grid_points, _read_sheet, _sorted_points
 from arcmax.study.featured import _featured
-from arcmax.study.grid import DEFAULT_SHARD_SIZE, GridPoint, Study, shard_count
+from arcmax.study.grid import (
+    DEFAULT_SHARD_SIZE,
+    MAX_SHARDS_PER_MODEL,
+    GridPoint,
+    Study,
+    shard_count,
+)
 from arcmax.study.paths import check_path_lengths
 
 
@@ -214,17 +221,10 @@ def load_study(
     return study
 
 
-#: Most shards of one model: shard ids have four digits (``shard-0000``), and the power of two
-#: at or below 10^4 is 8192.
-MAX_SHARDS_PER_MODEL = 8192
-
-
 def _check_shard_count(study: Study) -> None:
-    """Refuse a ``shard_size`` that would cut a model into more than 8192 shards."""
-    counts: dict[str, int] = {}
-    for pt in study.points:
-        counts[pt.model] = counts.get(pt.model, 0) + 1
-    for model, count in counts.items():
+    """Refuse a ``shard_size`` that would cut a model into more than
+    :data:`~arcmax.study.grid.MAX_SHARDS_PER_MODEL` shards (the four-digit shard ids)."""
+    for model, count in Counter(pt.model for pt in study.points).items():
         shards = shard_count(count, study.shard_size)
         if shards > MAX_SHARDS_PER_MODEL:
             least = -(-count // MAX_SHARDS_PER_MODEL)

@@ -337,13 +337,14 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
     for i in range(len(models)):
         model, row = str(models[i]), i + 1
         fixed = MODEL_EXPONENTS[model]
-        named = fixed is not None and model in MODELS_WITH_DRAG  # linear, quadratic
+        drag = model in MODELS_WITH_DRAG
+        named = fixed is not None and drag  # linear, quadratic
         if p_given[i] and named and p_values[i] != fixed:
             raise ConfigError(
                 f"{where} row {row}: p = {float(p_values[i])!r}: model {model!r} has p = "
                 f"{fixed!r}; leave p empty or use model {FREE_MODEL!r}"
             )
-        if model not in MODELS_WITH_DRAG:  # vacuum: no drag, so neither n nor p may be set
+        if not drag:  # vacuum: neither n nor p may be set
             for name, given, value in (("n", n_given, n_values), ("p", p_given, p_values)):
                 if given[i] and value[i] != 0:
                     raise ConfigError(
@@ -355,15 +356,13 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
                 f"{where} row {row}: p is missing: model {model!r} needs p, "
                 f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
             )
-        drag = model in MODELS_WITH_DRAG
         if drag and not n_given[i]:
             raise ConfigError(f"{where} row {row}: n is missing: model {model!r} needs n >= 0")
-        fixed_p = MODEL_EXPONENTS[model]
         point = GridPoint(  # as make_point builds it, from values canonicalised once each
             model=model,
             n=canon[n_values[i]] if n_given[i] and drag else 0.0,
             v0=canon[v0_values[i]],
-            p=canon[p_values[i]] if fixed_p is None else canon_fixed[model],
+            p=canon[p_values[i]] if fixed is None else canon_fixed[model],
         )
         if point in seen:
             raise ConfigError(

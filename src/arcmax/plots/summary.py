@@ -313,17 +313,13 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
     if len(levels) < 2:
         levels = np.linspace(lo - 0.5, hi + 0.5, 3)
     regular = len(cell) == len(ps) * len(betas)
-    columns = None if regular else _columns_on_one_grid(cell)
-    if regular or columns is not None:
-        if regular:
-            grid = cell.pivot(index="beta_key", columns="p", values="theta_max_deg")
-            gp, glog, gz = (
-                grid.columns.to_numpy(),
-                np.log10(grid.index.to_numpy()),
-                grid.to_numpy(),
-            )
-        else:
-            gp, glog, gz = columns
+    if regular:
+        grid = cell.pivot(index="beta_key", columns="p", values="theta_max_deg")
+        gridded = grid.columns.to_numpy(), np.log10(grid.index.to_numpy()), grid.to_numpy()
+    else:
+        gridded = _columns_on_one_grid(cell)
+    if gridded is not None:
+        gp, glog, gz = gridded
         gx, gy = np.meshgrid(gp, glog)
         filled = ax.contourf(gx, gy, gz, levels=levels, cmap="viridis")
         lines = ax.contour(gx, gy, gz, levels=levels, colors="k", linewidths=0.4)
@@ -395,18 +391,19 @@ def _columns_on_one_grid(cell: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, An
     extrapolated).  Returns ``(ps, log10 betas, masked theta* [beta, p])``, or ``None`` when
     there are fewer than two exponents or one has fewer than two betas.
     """
-    ps = np.unique(cell["p"].to_numpy())
+    p_of, theta = cell["p"].to_numpy(), cell["theta_max_deg"].to_numpy()
     logs = np.log10(cell["beta_key"].to_numpy())
+    ps = np.unique(p_of)
     if len(ps) < 2:
         return None
     grid = np.linspace(logs.min(), logs.max(), MAP_ROWS)
     values = np.full((MAP_ROWS, len(ps)), np.nan)
     for j, p in enumerate(ps):
-        mine = cell["p"].to_numpy() == p
+        mine = p_of == p
         if mine.sum() < 2:
             return None
         order = np.argsort(logs[mine])
-        x, z = logs[mine][order], cell["theta_max_deg"].to_numpy()[mine][order]
+        x, z = logs[mine][order], theta[mine][order]
         inside = (grid >= x[0]) & (grid <= x[-1])
         values[inside, j] = np.interp(grid[inside], x, z)
     return ps, grid, np.ma.masked_invalid(values)

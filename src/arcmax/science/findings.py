@@ -175,13 +175,11 @@ def _asymptotics_figure(data: dict, laws: list[dict], path: Path, plt) -> None:
             continue
         high.semilogx(d["beta"], d["theta_deg"], "o", ms=3, color=colour, label=f"p = {p:g}")
         beta = np.geomspace(d["beta"].min(), d["beta"].max(), 200)
-        if "k" in law:
+        if "k" in law:  # p = 2
             fitted = 90.0 - np.degrees(np.exp(law["b"] - law["k"] * np.log(beta)))
-        elif "theta_inf_deg" in law:
+        else:  # p > 2
             fitted = law["theta_inf_deg"] - law["A"] * beta ** (-law["gamma"])
             high.axhline(law["theta_inf_deg"], color=colour, ls="--", lw=0.8)
-        else:  # pragma: no cover - every p >= 2 has a law
-            continue
         high.semilogx(beta, fitted, "-", color=colour, lw=1)
     low.axhline(1e-7, color="0.5", ls=":", lw=1)
     low.annotate("engine resolution (~1e-7°)", (0.6, 1.3e-7), color="0.4", fontsize=8)

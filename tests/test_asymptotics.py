@@ -112,19 +112,11 @@ def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
     assert limits == [63.0, 64.0]
 
 
-def _stretched(b, a, c, g):
-    return c - a * b**g
-
-
-def _limit(b, t, a, g):
-    return t - a * b ** (-g)
-
-
 @pytest.mark.parametrize(
     "f, x, truth, start",
     [
-        (_stretched, np.geomspace(2.0, 12.0, 20), (0.45, 0.19, 2.92), (0.3, 0.0, 3.0)),
-        (_limit, np.geomspace(10.0, 1e6, 21), (70.45, 9.36, 0.377), (75.0, 30.0, 1 / 3)),
+        (asy._stretched, np.geomspace(2.0, 12.0, 20), (0.45, 0.19, 2.92), (0.3, 0.0, 3.0)),
+        (asy._to_limit, np.geomspace(10.0, 1e6, 21), (70.45, 9.36, 0.377), (75.0, 30.0, 1 / 3)),
     ],
 )
 def test_least_squares_recovers_exact_parameters(f, x, truth, start):
@@ -146,13 +138,13 @@ def test_least_squares_matches_scipy_curve_fit(p):
     if p < 2:
         d = asy.law_data(p, findings._BETAS_FAST if p < 1 else findings._BETAS_MID)
         sel = np.isfinite(d["E"]) & (d["E"] < math.log(asy.NEAR_VERTICAL_MAX_RAD))
-        x, y, f = d["beta"][sel], d["E"][sel], _stretched
+        x, y, f = d["beta"][sel], d["E"][sel], asy._stretched
         g0 = 2 / p - 1
         a0 = (y[0] - y[-1]) / (x[-1] ** g0 - x[0] ** g0)
         start = [a0, y[0] + a0 * x[0] ** g0, g0]
     else:
         d = asy.law_data(p, findings._BETAS_SLOW)
-        x, y, f = d["beta"], d["theta_deg"], _limit
+        x, y, f = d["beta"], d["theta_deg"], asy._to_limit
         start = [y[-1] + 5.0, 30.0, 1 - 2 / p]
     ours, our_cov = asy._curve_fit(f, x, y, start)
     theirs, their_cov = curve_fit(f, x, y, p0=start, maxfev=20000)
@@ -164,4 +156,6 @@ def test_least_squares_matches_scipy_curve_fit(p):
 def test_least_squares_refuses_to_stop_short():
     x = np.geomspace(10.0, 1e6, 21)
     with pytest.raises(RuntimeError, match="no convergence in 2 steps"):
-        asy._curve_fit(_limit, x, _limit(x, 70.0, 9.0, 0.4), (90.0, 1.0, 1.0), max_steps=2)
+        asy._curve_fit(
+            asy._to_limit, x, asy._to_limit(x, 70.0, 9.0, 0.4), (90.0, 1.0, 1.0), max_steps=2
+        )

@@ -168,6 +168,16 @@ def _curve_fit(f, x, y, p0, max_steps: int = 200):
     return q, np.linalg.pinv(jac.T @ jac) * cost / dof
 
 
+def _stretched(b, a, c, g):
+    """``ln delta* = c - a beta^g``: the law for ``p < 2``."""
+    return c - a * b**g
+
+
+def _to_limit(b, t_inf, a, g):
+    """``theta* = theta_inf - a beta^-g``: the law for ``p > 2``."""
+    return t_inf - a * b ** (-g)
+
+
 def _fit_with_error(f, x, y, p0, drop_half=True):
     """A least-squares fit (:func:`_curve_fit`) with an uncertainty: the larger of the
     standard error and the change when the lower half of the points is dropped."""
@@ -211,12 +221,9 @@ def strong_drag_law(p: float, betas: np.ndarray, theta_deg: np.ndarray, exponent
         out["regime"] = "theta* -> 90: ln(delta*) = b - a beta^gamma"
         out["gamma_theory"] = 2.0 / p - 1.0
 
-        def f(b, a, c, g):
-            return c - a * b**g
-
         g0 = 2.0 / p - 1.0
         a0 = (e[0] - e[-1]) / (betas[-1] ** g0 - betas[0] ** g0)
-        popt, err = _fit_with_error(f, betas, e, [a0, e[0] + a0 * betas[0] ** g0, g0])
+        popt, err = _fit_with_error(_stretched, betas, e, [a0, e[0] + a0 * betas[0] ** g0, g0])
         for k, name in enumerate(("a", "b", "gamma")):
             out[name], out[name + "_err"] = float(popt[k]), float(err[k])
     elif p == 2.0:
@@ -230,10 +237,9 @@ def strong_drag_law(p: float, betas: np.ndarray, theta_deg: np.ndarray, exponent
         out["regime"] = "limit below 90: theta* = theta_inf - A beta^-gamma"
         out["gamma_theory"] = 1.0 - 2.0 / p
 
-        def f(b, t_inf, a, g):
-            return t_inf - a * b ** (-g)
-
-        popt, err = _fit_with_error(f, betas, theta_deg, [theta_deg[-1] + 5.0, 30.0, 1 - 2 / p])
+        popt, err = _fit_with_error(
+            _to_limit, betas, theta_deg, [theta_deg[-1] + 5.0, 30.0, 1 - 2 / p]
+        )
         for k, name in enumerate(("theta_inf_deg", "A", "gamma")):
             out[name], out[name + "_err"] = float(popt[k]), float(err[k])
         # With the theory's exponent and its next order: theta_inf - A x - B x^2, x = beta^-g.

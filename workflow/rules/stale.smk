@@ -8,6 +8,7 @@ onstart:
     # Only here is the executor known: `--touch` would bless whatever the folder holds.
     if workflow.touch:
         _refuse_touch_over_other_data()
+    _sigterm_off_the_main_thread()
 
 
 onsuccess:
@@ -17,6 +18,31 @@ onsuccess:
 
 onerror:
     _cancel_scheduler_timers()
+
+
+def _sigterm_off_the_main_thread():
+    """Let SIGTERM stop the run gracefully at any moment, not hang it.
+
+    Snakemake's scheduler handles SIGTERM with its ``exit_gracefully``, which takes the
+    scheduler's lock.  A signal handler runs on the main thread, inside whatever it was
+    doing, and the main thread holds that (non-reentrant) lock while it post-processes
+    finished jobs: a SIGTERM arriving then waited for itself forever (seen 1 run in 6-8 in
+    tests/test_workflow_hardening.py, py-spy: ``exit_gracefully`` under ``_finish_jobs``).
+    The same ``exit_gracefully`` now runs on a thread of its own, which takes the lock once
+    the main thread lets go of it.  By onstart the scheduler exists and has set its handler.
+    """
+    import signal
+    import threading
+
+    scheduler = getattr(workflow, "scheduler", None)
+    graceful = getattr(scheduler, "exit_gracefully", None)
+    if graceful is None or signal.getsignal(signal.SIGTERM) != graceful:
+        return  # not Snakemake's handler (another version or executor): leave it
+
+    def on_sigterm(signum, frame):
+        threading.Thread(target=graceful, name="arcmax-sigterm", daemon=True).start()
+
+    signal.signal(signal.SIGTERM, on_sigterm)
 
 
 def _cancel_scheduler_timers():

@@ -348,6 +348,13 @@ def test_yaml11_exponent_numbers_are_read_as_numbers() -> None:
         _study({"grid": {"model": ["linear"], "n": [1.0], "v0": ["1e999"]}})
 
 
+def test_a_grid_in_n_has_no_configured_betas() -> None:
+    study = _study({"grid": {"model": ["linear"], "n": [0.5, 2.0], "v0": [1.0]}})
+    assert study.betas == () and study.beta_of == {}
+    resolved = resolved_config(study)["resolved"]
+    assert [r["beta"] for r in resolved["points"]] == [pt.beta(study.g) for pt in study.points]
+
+
 def test_beta_axis_gives_n_per_point_and_the_resolved_config_records_beta() -> None:
     overlay = {
         "g": 9.81,
@@ -361,7 +368,9 @@ def test_beta_axis_gives_n_per_point_and_the_resolved_config_records_beta() -> N
     study = _study(overlay)
     drag = [pt for pt in study.points if pt.model != "vacuum"]
     assert len(study.points) == 2 + 2 * 2 * 2
-    betas = dict(zip(study.points, study.betas, strict=True))
+    betas = study.beta_of
+    assert list(betas) == list(study.points)
+    assert list(betas.values()) == list(study.betas)
     for pt in drag:
         beta = betas[pt]
         assert pt.n == float(canonical_number(beta * 9.81 / pt.v0**pt.p))

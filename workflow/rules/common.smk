@@ -91,7 +91,7 @@ SWEEPS = [STUDY.sweep_path(key) for key in SHARDS]
 OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 # A grid in beta: each point's configured beta (the data's beta column); empty otherwise.
-BETA_OF = dict(zip(STUDY.points, STUDY.betas, strict=True)) if STUDY.betas else {}
+BETA_OF = STUDY.beta_of
 gc.freeze()
 gc.enable()
 #: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took

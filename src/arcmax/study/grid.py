@@ -176,6 +176,17 @@ class Study:
         return shard_points(self.points, self.shard_size)
 
     @cached_property
+    def beta_of(self) -> dict[GridPoint, float]:
+        """Each point's configured drag number, for a grid in ``beta`` (:attr:`betas`).
+
+        Empty for a grid in ``n`` or a sheet, whose beta is ``n v0^p / g``
+        (:meth:`GridPoint.beta`).  For a grid in beta this, not ``n v0^p / g``, is the data's
+        beta column: each point's ``n`` was derived from it and rounded, so the two differ in
+        the last bits.
+        """
+        return dict(zip(self.points, self.betas, strict=True)) if self.betas else {}
+
+    @cached_property
     def shard_of(self) -> dict[GridPoint, tuple[str, str]]:
         """The shard ``(model, shard id)`` of each point."""
         return {pt: key for key, pts in self.shards.items() for pt in pts}

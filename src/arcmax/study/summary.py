@@ -27,14 +27,11 @@ def resolved_config(study: Study) -> dict[str, Any]:
     in ``beta``, else ``n v0^p / g``.  ``resolved.featured`` lists the featured points.
     """
     out = {k: v for k, v in study.config.items()}
-    betas: Sequence[float | None] = study.betas or [None] * len(study.points)
-    beta_of = dict(zip(study.points, betas, strict=True))
+    beta_of = study.beta_of
     out["resolved"] = {
-        "points": [
-            _point_record(pt, b, study.g) for pt, b in zip(study.points, betas, strict=True)
-        ],
+        "points": [_point_record(pt, beta_of.get(pt), study.g) for pt in study.points],
         "angles_deg": list(study.angles_deg),
-        "featured": [_point_record(pt, beta_of[pt], study.g) for pt in study.featured],
+        "featured": [_point_record(pt, beta_of.get(pt), study.g) for pt in study.featured],
         "shard_size": study.shard_size,
     }
     return out

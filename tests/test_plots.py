@@ -100,11 +100,69 @@ def test_fig4_wraps_into_at_most_three_columns_and_keeps_its_title():
     vacuum, paths = trajectory_frames(media, 1.0, [30.0, 60.0], samples=40)
     fig = figure_trajectories_side_by_side([(pt, paths[pt], "r") for pt in media], vacuum, 1.0)
     assert _visible_columns(fig) <= MAX_COLUMNS
+    fig.draw_without_rendering()
+    # Five panels, three columns: the third has none below it, so it shows its x axis.
+    shown = [
+        ax.get_xlabel() != "" and any(t.get_visible() for t in ax.get_xticklabels())
+        for ax in fig.axes[:5]
+    ]
+    assert shown == [False, False, True, True, True]
     width, height = fig.get_size_inches() * 150  # savefig dpi
     assert width <= 2100 and height <= 1400
     _title_inside(fig)
     single = figure_trajectories_side_by_side([(media[0], paths[media[0]], "r")], vacuum, 1.0)
     _title_inside(single)  # one medium: the title is wrapped, not cut at both edges
+
+
+def _blank_bands_px(png: Path) -> tuple[int, int, int]:
+    """Blank rows of a saved PNG: above the content, below it, and the widest band within."""
+    from PIL import Image
+
+    inked = (np.asarray(Image.open(png).convert("L")) < 250).any(axis=1)
+    rows = np.flatnonzero(inked)
+    return int(rows[0]), int(inked.size - 1 - rows[-1]), int(np.diff(rows).max() - 1)
+
+
+@pytest.mark.parametrize("count", [1, 2, 4])
+def test_trajectory_figures_have_no_blank_bands_and_keep_their_panels(
+    tmp_path, count, monkeypatch
+):
+    """Equal-aspect panels left blank bands under the title and above the bottom edge (0.4
+    in under Fig. 4's title); the panels now sit at the top of their slots and
+    :func:`trim_height` takes the blank off, without narrowing a panel or cutting a label,
+    in the files as saved."""
+    from arcmax.plots import save_figure, trajectory_figures
+    from arcmax.plots import trajectories as module
+
+    media = [
+        make_point("linear", 0.2, 30.0, None),
+        make_point("quadratic", 0.05, 30.0, None),
+        make_point("power", 0.1, 30.0, 0.5),
+        make_point("power", 0.01, 30.0, 3.0),
+    ][:count]
+
+    def draw(trim: bool) -> dict:
+        if not trim:
+            monkeypatch.setattr(module, "trim_height", lambda fig: None)
+        figs = trajectory_figures(media, 9.81, [30.0, 48.0, 66.0, 84.0])
+        monkeypatch.undo()
+        return dict(figs)
+
+    trimmed, untrimmed = draw(True), draw(False)
+    dpi = 150  # savefig.dpi
+    for stem, fig in trimmed.items():
+        old = untrimmed[stem]
+        assert fig.get_figheight() < old.get_figheight() - 0.1, stem
+        bands, widths = [], []
+        for f, path in ((old, tmp_path / f"{stem}.old.png"), (fig, tmp_path / f"{stem}.png")):
+            save_figure(f, [path])
+            bands.append(_blank_bands_px(path))
+            widths.append([ax.get_window_extent().width / f.dpi for ax in f.axes])
+        np.testing.assert_allclose(widths[1], widths[0], rtol=1e-3)  # no panel narrowed
+        top, bottom, inside = bands[1]
+        assert max(top, bottom) <= 0.1 * dpi, (stem, bands)
+        assert inside <= 0.2 * dpi, (stem, bands)  # between rows: x labels, then titles
+        assert sum(bands[0]) - sum(bands[1]) >= 0.2 * dpi, (stem, bands)
 
 
 def test_fig9_residual_axis_and_units_follow_the_data():

@@ -80,6 +80,45 @@ def grid_shape(k: int, max_cols: int = MAX_COLUMNS) -> tuple[int, int]:
     return math.ceil(max(k, 1) / cols), cols
 
 
+#: Blank kept above and below a trimmed figure's content, inches (:func:`trim_height`).
+TRIM_PAD_IN = 0.08
+
+
+def trim_height(fig: Figure, pad_in: float = TRIM_PAD_IN) -> None:
+    """Shrink ``fig``'s height to its content, for figures of equal-aspect panels.
+
+    Constrained layout gives an equal-aspect panel a slot as high as the figure allows and
+    draws the panel, as wide as the figure's width allows, in the middle of it: the rest of
+    the slot is left blank, as bands above and below each row of panels (under the
+    suptitle, between rows, above the bottom edge; 0.4 in under Fig. 4's title).  This lays
+    the figure out once, finds the heights that its content covers (every visible axes with
+    its titles, ticks and labels, and the suptitle), and takes the blank between them and
+    the edges off the height, keeping ``pad_in`` of each gap.  The layout is solved again
+    when the figure is saved, with the same panels: only blank was taken away, so the width
+    still binds them (``tests/test_plots.py`` checks the panels' widths and the blank rows
+    of the saved files).  One layout pass, about 0.1 s a figure.  The figure keeps its width
+    and its layout engine.
+    """
+    axes = [ax for ax in fig.axes if ax.get_visible()]
+    if not axes:
+        return
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    boxes = [ax.get_tightbbox(renderer) for ax in axes]
+    if fig._suptitle is not None:  # where Matplotlib keeps it
+        boxes.append(fig._suptitle.get_window_extent(renderer))
+    height = fig.get_figheight()
+    edges = [0.0]  # the blank gaps run between these, in inches from the bottom edge
+    for y0, y1 in sorted((b.y0 / fig.dpi, b.y1 / fig.dpi) for b in boxes):
+        if y0 > edges[-1]:
+            edges += [y0, y1]
+        else:
+            edges[-1] = max(edges[-1], y1)
+    edges.append(height)
+    excess = sum(max(edges[i + 1] - edges[i] - pad_in, 0.0) for i in range(0, len(edges), 2))
+    fig.set_figheight(height - excess)
+
+
 def save_figure(fig: Figure, paths: Sequence[str | os.PathLike[str]]) -> None:
     """Save ``fig`` to each path (format from the suffix), atomically and reproducibly."""
     for path in paths:

@@ -18,7 +18,7 @@ from matplotlib.lines import Line2D
 
 from arcmax.figures import medium_title
 from arcmax.plots.labels import fixed_stem, medium_name, point_caption, set_title
-from arcmax.plots.style import MODEL_COLOURS, grid_shape
+from arcmax.plots.style import MODEL_COLOURS, grid_shape, trim_height
 from arcmax.study import GridPoint
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -76,7 +76,7 @@ def _draw_trajectories(
         ax.plot(x, y, "-", color=colour, lw=1.6)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_aspect("equal", adjustable="box")
+    ax.set_aspect("equal", adjustable="box", anchor="N")  # blank of the slot below: trim_height
     ax.set_xlim(left=0)
     ax.set_ylim(0, 1.12 * max(_max(vacuum.y), _max(medium.y)))
     ax.legend(
@@ -117,6 +117,7 @@ def figure_trajectories(
         ax, as_paths(medium), as_paths(vacuum), point, colour or MODEL_COLOURS[point.model]
     )
     set_title(fig, stem, f"{point_caption(point, g)}; launch angles labelled", axes=ax)
+    trim_height(fig)
     return fig
 
 
@@ -154,9 +155,12 @@ def figure_trajectories_side_by_side(
         below = i + cols < len(media)  # another panel under this one: no x label here
         if below:
             ax.set_xlabel("")
+        else:  # the lowest in its column, if not in the bottom row: its own tick labels
+            ax.tick_params(axis="x", labelbottom=True)
         if i % cols:
             ax.set_ylabel("")
     set_title(fig, fixed_stem("fig4"), point_caption(media[0][0], g))
+    trim_height(fig)
     return fig
 
 

@@ -522,6 +522,14 @@ def test_angle_hints_offer_allowed_values() -> None:
     assert "90.1" not in str(closing.value)
 
 
+def test_the_size_line_counts_in_the_singular_too() -> None:
+    from arcmax.study.summary import study_summary
+
+    study = _study({"grid": {"model": ["linear"], "n": [1.0], "v0": [1.0]}})
+    line = study_summary(study)
+    assert f"1 point (linear 1) x {len(study.angles_deg)} angles = " in line, line
+
+
 def test_a_range_study_dry_runs_and_prints_its_size_once(tmp_path) -> None:
     """Issue 7 §4: the size before any job, once, also in a dry run; the DAG builds."""
     project = make_project(tmp_path / "p")

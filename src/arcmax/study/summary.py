@@ -47,6 +47,10 @@ def _describe_axis(spec: Any, values: Sequence[float]) -> str:
     return f"[{shown}{', ...' if len(values) > 6 else ''}]"
 
 
+def _count(k: int, noun: str) -> str:
+    return f"{k} {noun}" + ("" if k == 1 else "s")
+
+
 def study_summary(study: Study, inherited: Sequence[str] = (), sources: Sequence[str] = ()) -> str:
     """One line with the study's size and grid, printed before any job runs.
 
@@ -59,8 +63,9 @@ def study_summary(study: Study, inherited: Sequence[str] = (), sources: Sequence
         counts[pt.model] = counts.get(pt.model, 0) + 1
     per_model = ", ".join(f"{m} {c}" for m, c in counts.items())
     size = (
-        f"{len(study.points)} points ({per_model}) x {len(study.angles_deg)} angles = "
-        f"{len(study.points) * len(study.angles_deg)} sweep values"
+        f"{_count(len(study.points), 'point')} ({per_model}) x "
+        f"{_count(len(study.angles_deg), 'angle')} = "
+        f"{_count(len(study.points) * len(study.angles_deg), 'sweep value')}"
     )
     config = study.config
     if config.get("grid_sheet"):

@@ -78,10 +78,25 @@ def test_findings_degrade_without_map_or_range(tmp_path):
         }
     )
     text = findings.approx_section(tmp_path, paper_like)
-    assert "not a map" in text and "1 points" in text
+    assert "not a map" in text and "1 point:" in text
     assert "no `range_theta_max_deg`" in findings.range_section(tmp_path, paper_like)
     err = pd.read_csv(tmp_path / "approx_errors.csv")["error_deg"]
     assert err.max() <= META["max_error_heldout_deg"]
+    # Two launch speeds share each (p, beta): the rows say which point they are.
+    two_speeds = pd.DataFrame(
+        {
+            "model": ["linear", "linear"],
+            "n": [1.0, 0.05],
+            "v0": [1.0, 20.0],
+            "p": [1.0, 1.0],
+            "beta": [1.0, 1.0],
+            "theta_max_deg": [60.2995, 60.2995],
+        }
+    )
+    assert "2 points:" in findings.approx_section(tmp_path, two_speeds)
+    rows = pd.read_csv(tmp_path / "approx_errors.csv")
+    assert list(rows.columns[:5]) == ["model", "n", "v0", "p", "beta"]
+    assert rows[["n", "v0"]].values.tolist() == [[1.0, 1.0], [0.05, 20.0]]
     rst = findings.markdown_to_rst("### T\n\n| a | b |\n|---:|---:|\n| 1 | 2 |\n\n![x](f.png)")
     assert ".. list-table::" in rst and ".. image:: f.png" in rst
 

@@ -256,6 +256,13 @@ UNITS = {name: c.unit for name, c in COLUMNS.items()}
 #: Every column of the Findings tables (``findings/*.csv``): summary numbers of the science
 #: notes, each with its unit and meaning.
 FINDINGS: dict[str, Column] = _table(
+    Column(
+        "n",
+        "double",
+        "1/s for linear, 1/m for quadratic, m^(1-p) s^(p-2) in general",
+        "drag strength in F/m = -n |v|^(p-1) v",
+    ),
+    Column("v0", "double", "m/s", "launch speed"),
     Column("p", "double", "-", "velocity exponent of the drag F/m = -n |v|^(p-1) v"),
     Column("beta", "double", "-", "drag number n v0^p / g"),
     Column("model", "string", "-", "drag model"),

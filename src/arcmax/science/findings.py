@@ -10,7 +10,9 @@
 - ``asymptotics.csv``: the strong-drag law per p with fitted constants and uncertainties;
 - ``convergence.csv`` (error of a fit's maximum by case, basis and degree) and
   ``degrees_needed.csv``;
-- ``approx_errors.csv``: ``approx_theta_max`` against the study's own optima;
+- ``approx_errors.csv``: ``approx_theta_max`` against the study's own optima, one row per point
+  in the formula's range (``model``, ``n``, ``v0``, ``p``, ``beta``, ``theta_max_deg``,
+  ``approx_deg``, ``error_deg``);
 - ``range.csv`` when the maxima table has ``range_theta_max_deg``;
 - figures ``weak_drag_c1.png``, ``asymptotics.png``, ``convergence.png``.
 
@@ -80,7 +82,7 @@ def _save_png(fig, path: Path) -> None:
         fig.savefig(tmp, format="png", dpi=110, metadata=PNG_METADATA)
 
 
-_APPROX_COLUMNS = ["p", "beta", "theta_max_deg", "approx_deg", "error_deg"]
+_APPROX_COLUMNS = ["model", "n", "v0", "p", "beta", "theta_max_deg", "approx_deg", "error_deg"]
 _RANGE_COLUMNS = ["model", "p", "beta", "arc", "range"]
 
 
@@ -406,11 +408,15 @@ def approx_section(out: Path, maxima) -> str:
         return "\n".join(text)
     est = approx.approx_theta_max(p[inside], beta[inside])
     err = np.abs(est - theta[inside])
+    # One row per point of the study, told apart by its model, n and v0 (points of several
+    # launch speeds share their (p, beta)).
+    where = {
+        key: (np.asarray(maxima[key])[inside] if key in maxima else np.full(inside.sum(), ""))
+        for key in ("model", "n", "v0")
+    }
+    columns = [*where.values(), p[inside], beta[inside], theta[inside], est, err]
     _write_csv(
-        [
-            {"p": a, "beta": b, "theta_max_deg": t, "approx_deg": e, "error_deg": r}
-            for a, b, t, e, r in zip(p[inside], beta[inside], theta[inside], est, err, strict=True)
-        ],
+        [dict(zip(_APPROX_COLUMNS, row, strict=True)) for row in zip(*columns, strict=True)],
         out / "approx_errors.csv",
     )
     k = int(np.argmax(err))
@@ -419,7 +425,8 @@ def approx_section(out: Path, maxima) -> str:
     )
     what = "this study's map" if is_map else "this study's points (not a map)"
     text.append(
-        f"\nOn {what}, {int(inside.sum())} points: **max error {err[k]:.4f}°** "
+        f"\nOn {what}, {int(inside.sum())} point{'s' if inside.sum() != 1 else ''}: "
+        f"**max error {err[k]:.4f}°** "
         f"(at p = {p[inside][k]:g}, β = {beta[inside][k]:.4g}), RMS "
         f"{math.sqrt(float(np.mean(err**2))):.4f}°."
     )

@@ -225,6 +225,24 @@ def _synthetic_maxima(n_p: int, n_beta: int, copies: int = 1) -> pd.DataFrame:
     return pd.concat([vacuum, rows], ignore_index=True)
 
 
+def test_fig8_marks_vacuum_only_where_the_study_has_it_and_shows_every_speed():
+    """Without vacuum points there is no star at p = 0, in the plot or in the legend; the
+    points of two speeds coincide (theta* depends on beta alone), the second drawn smaller."""
+    from arcmax.plots.summary import figure_theta_max_vs_exponent
+
+    with_vacuum = _synthetic_maxima(3, 4, copies=2)
+    without = with_vacuum[with_vacuum["model"] != "vacuum"]
+    for maxima, has in ((with_vacuum, True), (without, False)):
+        ax = figure_theta_max_vs_exponent(maxima).axes[0]
+        first = ax.get_legend().legend_handles[0]
+        assert (first.get_marker() == "*") is has
+        assert ("0 = vacuum" in ax.get_xlabel()) is has
+        stars = [line for line in ax.get_lines() if line.get_marker() == "*"]
+        assert len(stars) == int(has)
+        sizes = [c.get_sizes()[0] for c in ax.collections if len(c.get_offsets()) == 12]
+        assert len(sizes) == 2 and sizes[1] < 0.5 * sizes[0], sizes
+
+
 def test_summary_figures_draw_exactly_the_stems_asked_for():
     maxima = _synthetic_maxima(4, 5)
     assert [s for s, _ in summary_figures(maxima)] == [

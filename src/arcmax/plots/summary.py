@@ -81,10 +81,13 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
     the grid has 2 to 8 speeds).  Lines join only points of one beta held at three or more
     exponents (the study's curves of theta* against p at fixed beta; at most
     :data:`MAX_CURVES` of them, evenly spread in beta); nothing joins points of different
-    beta.  Vacuum (p = 0) is a black star and the dashed reference line.
+    beta.  Vacuum is the dashed reference line, and a black star at p = 0 when the study
+    has vacuum points.  Points of several launch speeds at one (p, beta) coincide, since
+    theta* depends on beta alone: each later speed is drawn smaller, inside the earlier.
     """
     fig, ax = plt.subplots(figsize=(7.6, 4.8), layout="constrained")
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)].copy()
+    vacuum = maxima[maxima["model"] == "vacuum"]
     theta0 = _vacuum_theta(maxima)
     ax.axhline(theta0, color=MODEL_COLOURS["vacuum"], ls="--", lw=0.9, zorder=1)
     norm = _beta_norm(media["beta"])
@@ -94,10 +97,10 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
             [],
             [],
             ls="--",
-            marker="*",
+            marker="*" if len(vacuum) else "",
             ms=10,
             color=MODEL_COLOURS["vacuum"],
-            label=f"vacuum (p = 0): {theta0:.4f}°",
+            label=f"vacuum (p = 0): {theta0:.4f}°" if len(vacuum) else f"vacuum: {theta0:.4f}°",
         )
     ]
     if len(media):
@@ -125,10 +128,10 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
                 cmap=cmap,
                 norm=norm,
                 marker=marker,
-                s=10 if dense else 36,
+                s=10 if dense else (90 / (1 + 1.5 * i) if shaped else 36),
                 edgecolors="none" if dense else "white",
                 linewidths=0.5,
-                zorder=3,
+                zorder=3 + 0.01 * i,
                 rasterized=dense,
             )
             if shaped:
@@ -158,7 +161,6 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
                     va="center",
                     fontsize=8,
                 )
-    vacuum = maxima[maxima["model"] == "vacuum"]
     if len(vacuum):
         ax.plot(
             np.zeros(len(vacuum)),
@@ -169,7 +171,11 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
             zorder=4,
         )
     ax.legend(handles=handles, loc="best", fontsize=8)
-    ax.set_xlabel("velocity exponent p of the drag (0 = vacuum, 1 = linear, 2 = quadratic)")
+    ax.set_xlabel(
+        "velocity exponent p of the drag ("
+        + ("0 = vacuum, " if len(vacuum) else "")
+        + "1 = linear, 2 = quadratic)"
+    )
     ax.set_ylabel("maximising angle θ* (degrees)")
     g = float(maxima["g"].iloc[0])
     set_title(fig, fixed_stem("fig8"), f"g = {g:g} m/s$^2$", axes=ax)

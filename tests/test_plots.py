@@ -243,6 +243,35 @@ def test_fig8_marks_vacuum_only_where_the_study_has_it_and_shows_every_speed():
         assert len(sizes) == 2 and sizes[1] < 0.5 * sizes[0], sizes
 
 
+def test_fig11_keeps_the_vacuum_contour_whole_and_names_it_in_the_legend():
+    """The inline label "vacuum 56.4658°" had cut the white contour by p = 1; it is named in
+    the legend, the contour labels are outlined over the hatching, and the colour bar's
+    ticks reach the top level."""
+    from matplotlib.contour import ContourSet
+    from matplotlib.path import Path as MplPath
+
+    from arcmax.plots.summary import figure_theta_max_map
+
+    ps, logb = np.linspace(0.25, 4.0, 16), np.linspace(-3.0, 3.0, 25)
+    pp, ll = np.meshgrid(ps, logb)
+    # Below vacuum for p < 1.2 at weak drag, rising to 90 under strong drag, as the engine's.
+    theta = 56.4658 + (pp - 1.2) * (1 - np.tanh(ll)) + 16.0 * (1 + np.tanh(ll - 1 + pp / 2))
+    maxima = pd.DataFrame(
+        {"model": "power", "p": pp.ravel(), "beta": 10.0 ** ll.ravel(), "v0": 1.0, "g": 1.0}
+    ).assign(theta_max_deg=theta.ravel(), n=lambda d: d["beta"])
+    fig = figure_theta_max_map(maxima)
+    ax = fig.axes[0]
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert texts == ["θ* = vacuum value 56.4658°", "θ* below vacuum"]
+    (vacuum,) = [c for c in ax.collections if isinstance(c, ContourSet) and c.colors == "white"]
+    starts = [sum(code == MplPath.MOVETO for code in path.codes) for path in vacuum.get_paths()]
+    assert starts == [1], starts  # one line, not cut by a label
+    assert ax.texts and all(t.get_path_effects() for t in ax.texts if t.get_text()[-1] == "°")
+    bar = fig.axes[1]
+    filled = next(c for c in ax.collections if isinstance(c, ContourSet) and c.filled)
+    assert bar.get_yticks()[-1] == pytest.approx(filled.levels[-1])
+
+
 def test_summary_figures_draw_exactly_the_stems_asked_for():
     maxima = _synthetic_maxima(4, 5)
     assert [s for s, _ in summary_figures(maxima)] == [

@@ -190,9 +190,9 @@ FIGURES: tuple[FigureDef, ...] = (
         "The refined maximising angle theta* (degrees, colour) over the velocity exponent "
         "``p`` and ``log10 beta``, interpolated linearly between the study's grid points "
         "(dots where there are few), with labelled contours. The bold white contour is the "
-        "vacuum value 56.4658 degrees: below it (on its weak-drag side) drag lowers the "
-        "optimum below vacuum. Dashed vertical lines mark linear (p = 1) and quadratic "
-        "(p = 2) drag.",
+        "vacuum value 56.4658 degrees (named in the legend): in the hatched region below it "
+        "(on its weak-drag side) drag lowers the optimum below vacuum. Dashed vertical lines "
+        "mark linear (p = 1) and quadratic (p = 2) drag.",
         "plot_summary",
     ),
     FigureDef(

@@ -303,8 +303,9 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
     within that exponent's betas (:func:`_columns_on_one_grid`), and contoured as a grid:
     interpolating across exponents whose betas do not line up would zig-zag the contours.
     Otherwise (exponents with a single beta) the map is linear interpolation on a Delaunay
-    triangulation.  The contour at the vacuum optimum (56.4658 degrees) is drawn bold and
-    labelled; dashed lines mark p = 1 and p = 2.
+    triangulation.  The contour at the vacuum optimum (56.4658 degrees) is drawn bold in white
+    and named in the legend, with the region below it hatched; dashed lines mark p = 1 and
+    p = 2.
     """
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)].copy()
     media["beta_key"] = _rounded(media["beta"])
@@ -339,19 +340,33 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
     if not regular or len(cell) <= 400:
         ax.plot(x, y, ".", color="k", ms=2, alpha=0.5, rasterized=len(cell) > RASTERIZE_ABOVE)
     filled.set_rasterized(True)
+    # The vacuum contour is named in the legend, not labelled on the map: an inline label
+    # as long as "vacuum 56.4658°" cut the contour where it mattered, by p = 1.
+    handles = []
+    if vac.allsegs and any(len(s) for s in vac.allsegs):
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color="white",
+                lw=2.0,
+                path_effects=[withStroke(linewidth=3.5, foreground="0.2")],
+                label=f"θ* = vacuum value {theta0:.4f}°",
+            )
+        )
     if below.allsegs and any(len(seg) for seg in below.allsegs):
         from matplotlib.patches import Patch
 
-        ax.legend(
-            handles=[
-                Patch(facecolor="none", edgecolor="k", hatch="////", label="θ* below vacuum")
-            ],
-            loc="lower right",
-            fontsize=8,
+        handles.append(
+            Patch(facecolor="none", edgecolor="k", hatch="////", label="θ* below vacuum")
         )
-    ax.clabel(lines, lines.levels[:: max(1, len(lines.levels) // 8)], fmt="%g°", fontsize=7)
-    if vac.allsegs and any(len(s) for s in vac.allsegs):
-        ax.clabel(vac, fmt=f"vacuum {theta0:.4f}°", fontsize=8, colors="white")
+    if handles:
+        ax.legend(handles=handles, loc="lower right", fontsize=8)
+    labels = ax.clabel(
+        lines, lines.levels[:: max(1, len(lines.levels) // 8)], fmt="%g°", fontsize=7
+    )
+    for text in labels:  # legible over the hatching too
+        text.set_path_effects([withStroke(linewidth=2.0, foreground="white")])
     for p_line, name in ((1.0, "linear, p = 1"), (2.0, "quadratic, p = 2")):
         if ps.min() <= p_line <= ps.max():
             ax.axvline(p_line, color="white", ls="--", lw=1.0)
@@ -370,6 +385,8 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
                 path_effects=[withStroke(linewidth=2.0, foreground="0.2")],
             )
     bar = fig.colorbar(filled, ax=ax, pad=0.01)
+    every = max(1, math.ceil((len(levels) - 1) / 8))
+    bar.set_ticks(levels[(len(levels) - 1) % every :: every])  # ends at the top level
     bar.set_label("maximising angle θ* (degrees)")
     bar.ax.axhline(theta0, color="white", lw=2.0)
     ax.set_xlabel("velocity exponent p of the drag")

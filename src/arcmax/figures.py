@@ -148,11 +148,13 @@ FIGURES: tuple[FigureDef, ...] = (
         "exponent ``p`` of the drag (0 vacuum, 1 linear, 2 quadratic, others model "
         "``power``), one dot per grid point, coloured by the drag number "
         "``beta = n v0^p / g`` on a log colour scale (colour bar); the marker shape is the "
-        "launch speed where the grid has several (a single beta is named in the legend "
-        "instead, and a single point per medium is named beside it). Lines join only points "
-        "of one beta, where the grid holds that beta at three or more exponents: a curve of "
-        "theta* against p at fixed beta (at most 12, spread over beta). Vacuum is the black "
-        "star at p = 0; the dashed line is its optimum, 56.4658 degrees.",
+        "launch speed where the grid has several, each later speed drawn smaller inside the "
+        "earlier, since theta* depends on beta alone and their points coincide (a single beta "
+        "is named in the legend instead, and a single point per medium is named beside it). "
+        "Lines join only points of one beta, where the grid holds that beta at three or more "
+        "exponents: a curve of theta* against p at fixed beta (at most 12, spread over beta). "
+        "The dashed line is the vacuum optimum, 56.4658 degrees, and the black star at p = 0 "
+        "the study's vacuum points, if it has any.",
         "plot_summary",
     ),
     FigureDef(

@@ -228,3 +228,41 @@ def mp_vertical(beta: float, p: float, dps: int = 40) -> dict:
             "max_height": height,
             "impact_speed": v_t * x_f,
         }
+
+
+def mp_linear_slope(theta, beta, dps: int = 30):
+    """``dL/dtheta`` under linear drag (``v0 = g = 1``, ``n = beta``), from the closed-form
+    velocity, by a third method: quadrature in time, not in the direction angle.
+
+    ``v_x = cos(theta) e^{-beta t}``, ``v_y = (sin(theta) + 1/beta) e^{-beta t} - 1/beta``; the
+    flight time ``T`` solves ``y(T) = 0``.  Differentiating ``L = int_0^T |v| dt`` under the
+    integral sign, ``dL/dtheta = int_0^T v . dv/dtheta / |v| dt + |v(T)| dT/dtheta``, with
+    ``dT/dtheta = -(dy/dtheta)(T) / v_y(T)``.  The integral is split at the apex, where
+    ``|v|`` has its sharpest bend.
+    """
+    with mp.workdps(dps):
+        th, b = mp.mpf(theta), mp.mpf(beta)
+        s, c = mp.sin(th), mp.cos(th)
+        a = s + 1 / b
+        u = mp.findroot(lambda u: a * b * (1 - mp.exp(-u)) - u, a * b)  # u = beta T
+        t_land, t_apex = u / b, mp.log(a * b) / b
+
+        def velocity(t):
+            e = mp.exp(-b * t)
+            return c * e, a * e - 1 / b, e
+
+        def integrand(t):
+            vx, vy, e = velocity(t)
+            return (vx * (-s * e) + vy * (c * e)) / mp.sqrt(vx * vx + vy * vy)
+
+        vx, vy, e = velocity(t_land)
+        dt_dtheta = -(c / b) * (1 - e) / vy
+        return mp.quad(integrand, [0, t_apex, t_land]) + mp.sqrt(vx * vx + vy * vy) * dt_dtheta
+
+
+def mp_linear_theta_max_deg(beta: float, guess_rad: float, dps: int = 30) -> float:
+    """The maximiser of the arc length under linear drag, degrees: the root of
+    :func:`mp_linear_slope` next to ``guess_rad``."""
+    with mp.workdps(dps):
+        root = mp.findroot(lambda t: mp_linear_slope(t, beta, dps), mp.mpf(guess_rad))
+        return float(mp.degrees(root))

@@ -1,4 +1,9 @@
-"""The scalar optimum of arcmax 0.1 (``api.py`` before the batched optimiser), kept verbatim.
+"""The scalar optimum of arcmax 0.1 (``api.py`` before the batched optimiser), per point.
+
+Kept as it was but for two mends that the batched optimiser also made: near the vertical the
+difference step is at most a 16th of the distance to it (a quarter left linear drag's optimum
+at beta = 12 5.8e-5 degrees off), and the root is corrected for the difference's truncation
+error, measured by the same difference at twice the step, which the uncertainty includes.
 
 The reference against which the batched optimiser (:mod:`arcmax.core.optimize`) is tested: a
 0.5-degree bracket grid, Brent's method on a five-point difference of ``L`` per point, and the
@@ -40,7 +45,7 @@ def _arc_length(medium: LaunchProblem, theta: np.ndarray) -> np.ndarray:
 
 def _diff_step(theta: float) -> float:
     """The difference step at ``theta``: :data:`_DIFF_STEP`, kept inside ``(0, pi/2)``."""
-    return min(_DIFF_STEP, 0.25 * (np.pi / 2 - theta), 0.25 * theta)
+    return min(_DIFF_STEP, (np.pi / 2 - theta) / 16.0, 0.25 * theta)
 
 
 def _arc_length_slope(medium: LaunchProblem, theta: float) -> float:
@@ -57,13 +62,22 @@ def _stationary_maximum(medium: LaunchProblem) -> tuple[float, float]:
     if k == len(_BRACKET_GRID) - 1:
         return _near_vertical_maximum(medium)
     theta = _interior_root(medium, k)
-    # A slope error of the engine's noise in L (128 ulps, measured; arcmax 0.1 assumed 16)
-    # over the difference step, over the curvature.
+    # The truncation error C h^4 of the difference, from the same difference at 2h (the one
+    # at h vanishes at the root): one Newton step removes it.  The uncertainty is a slope
+    # error of the engine's noise in L (128 ulps, measured; arcmax 0.1 assumed 16) over the
+    # step, plus that correction, over the curvature.
     h = _diff_step(theta)
-    f = _arc_length(medium, theta + h * np.array([-1.0, 0.0, 1.0]))
-    curvature = abs(f[0] - 2.0 * f[1] + f[2]) / h**2
-    noise = 128.0 * np.finfo(float).eps * f[1] / h
-    return theta, float(np.degrees(noise / curvature)) if curvature > 0 else float("inf")
+    f = _arc_length(medium, theta + h * np.array([-4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0]))
+    second = (f[2] - 2.0 * f[3] + f[4]) / h**2
+    noise = 128.0 * np.finfo(float).eps * f[3] / h
+    twice = (f[0] - 8.0 * f[1] + 8.0 * f[5] - f[6]) / (24.0 * h)
+    if abs(twice) <= 0.75 * noise:  # within its own noise: no truncation to measure
+        twice = 0.0
+    if not second < 0:
+        return theta, float("inf")
+    shift = min(max(twice / (15.0 * second), -h), h)
+    polished = min(max(theta + shift, 0.0), np.pi / 2)
+    return polished, float(np.degrees((noise + abs(twice) / 15.0) / abs(second)))
 
 
 def _interior_root(medium: LaunchProblem, k: int) -> float:

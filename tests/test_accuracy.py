@@ -117,19 +117,24 @@ def test_quadratic_vertical_closed_form():
 
 
 def _optimum_from_reference(model, n, p=None):
-    """theta* from the DOP853 reference alone: Brent on its five-point dL/dtheta."""
+    """theta* from the DOP853 reference alone: Brent on its dL/dtheta, the five-point
+    differences at steps h and 2h extrapolated (error O(h^6)).  Near the vertical, where
+    ``L`` goes as ``delta^2 ln delta``, the plain difference at h = 1e-3 is off: at linear
+    n = 10 (89.4 degrees) it put the optimum 3.4e-6 degrees low."""
     from scipy.optimize import brentq
 
     def slope(t):
         h = 1e-3
         f = reference_sweep(
-            model, t + h * np.array([-2, -1, 1, 2]), n=n, p=p, rtol=1e-13, atol=1e-16
+            model, t + h * np.array([-4, -2, -1, 1, 2, 4]), n=n, p=p, rtol=1e-13, atol=1e-16
         )
         a = f["arc_length"]
-        return (a[0] - 8 * a[1] + 8 * a[2] - a[3]) / (12 * h)
+        d_h = (a[1] - 8 * a[2] + 8 * a[3] - a[4]) / (12 * h)
+        d_2h = (a[0] - 8 * a[1] + 8 * a[4] - a[5]) / (24 * h)
+        return (16 * d_h - d_2h) / 15
 
     best = np.radians(arcmax.optimum(model, n=n, p=p)["theta_max_deg"])
-    hi = min(best + 0.02, np.pi / 2 - 2.5e-3)  # the stencil reaches 2e-3 rad above
+    hi = min(best + 0.02, np.pi / 2 - 4.5e-3)  # the stencil reaches 4e-3 rad above
     return np.degrees(brentq(slope, best - 0.02, hi, xtol=1e-13))
 
 

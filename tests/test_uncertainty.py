@@ -14,7 +14,7 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
-from mp_reference import mp_flight
+from mp_reference import mp_flight, mp_linear_theta_max_deg
 
 from arcmax.api import optima
 from arcmax.engine import dimensionless_flights
@@ -56,3 +56,18 @@ def test_uncertainty_bounds_the_error(model, p, beta):
     exact = mp_theta_max_deg(model, p, beta, math.radians(theta))
     assert abs(theta - exact) <= uncertainty, (theta - exact, uncertainty)
     assert uncertainty < 1e-8  # still far inside the promised 1e-5 degrees
+
+
+@pytest.mark.parametrize("beta", [4.5, 6.0, 7.5, 9.0, 10.5, 12.0, 14.0, 16.0, 18.0, 20.0, 24.0])
+def test_near_the_vertical_the_optimum_holds_its_accuracy(beta):
+    """Where theta* is 83-89.999 degrees, L goes as delta^2 ln delta in the distance delta
+    from the vertical and the five-point difference's truncation error grows as (h/delta)^4.
+    With a step of a quarter of delta, linear drag at beta = 12 came out 5.8e-5 degrees low,
+    6 times the promised 1e-5 and 3000 times its reported 1.8e-8.  The reference is the root
+    of dL/dtheta from linear drag's closed-form velocity, in 30-digit mpmath."""
+    best = optima("linear", n=[beta], v0=1.0)
+    theta = float(best["theta_max_deg"][0])
+    uncertainty = float(best["theta_max_uncertainty_deg"][0])
+    exact = mp_linear_theta_max_deg(beta, math.radians(theta))
+    assert abs(theta - exact) <= uncertainty, (theta - exact, uncertainty)
+    assert abs(theta - exact) <= 1e-6, theta - exact  # a tenth of the promise, and better

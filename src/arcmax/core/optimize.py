@@ -20,12 +20,15 @@ Method
 
        F'(\\theta) \\approx \\frac{F(\\theta-2h) - 8F(\\theta-h)
                                 + 8F(\\theta+h) - F(\\theta+2h)}{12h},
-       \\qquad h = \\min(10^{-3}, (\\pi/2-\\theta)/4, f\\theta),
+       \\qquad h = \\min(10^{-3}, (\\pi/2-\\theta)/16, f\\theta),
 
    with ``f = 1/4`` for the arc length and ``1e-3`` for the range (:data:`OBJECTIVES`), whose
    truncation error ``O(h^4 F^{(5)})`` and rounding error ``O(\\epsilon F/h)`` are both ~1e-13
-   relative, so the root is found to ~1e-12 rad.  Where the five grid values around
-   ``theta_k`` are known, the stationary point of their quartic interpolant (off by ~1e-7
+   relative away from the vertical, so the root is found to ~1e-12 rad.  Near the vertical
+   ``L`` is not analytic (it goes as ``delta^2 ln delta`` in ``delta = pi/2 - theta``) and
+   the truncation error grows as ``(h/delta)^4``: step 3 measures and removes it.  Where
+   the five grid values around ``theta_k`` are known, the stationary point of their quartic
+   interpolant (off by ~1e-7
    relative on a 0.5-degree grid) is bracketed first, within a margin of 8 times its
    distance from the cubic's: if the slope changes sign there, that bracket is solved.
    Otherwise the slope at ``theta_k`` picks the half of the grid bracket with the sign
@@ -34,15 +37,21 @@ Method
    check of a caller-supplied bracket fails, that point is bracketed again on the built-in grid.
    Solving ``F' = 0`` rather than maximising ``F`` keeps the angle's full precision: the
    maximum is flat, and ``F`` alone pins it only to the square root of its own precision.
-3. **Uncertainty** of an interior root: a slope error of ``N eps F / h`` over the curvature,
-   ``delta = N eps F / (h |F''|)`` (three more values), reported in degrees, with ``N`` a
+3. **Polish and uncertainty** of an interior root (seven more values).  The difference at
+   twice the step measures the truncation error, ``D(2h) - D(h) = 15 C h^4``, and one
+   Newton step removes it (Richardson's extrapolation, :func:`_polish`).  The uncertainty
+   is a slope error of ``N eps F / h`` plus that whole correction, over the curvature,
+   ``(N eps F / h + |D(2h)| / 15) / |F''|``, reported in degrees, with ``N`` a
    measured bound on the engine's noise in ``F`` between nearby angles
    (``ObjectiveSpec.noise_ulps``).  Arc length: ``N = 128``; against a 40-digit mpmath
    ``theta*`` at 27 resolved points of every model, the error reached 3.1 times the
    uncertainty that ``N = 16`` gave (quadratic drag, ``beta = 800``) and is at most 0.39
    times this one (the worst four are ``tests/test_uncertainty.py``).  Range: ``N = 16``;
    against the closed form of linear drag (Lambert W) at 60 drag numbers from 0.01 to 1000,
-   the error is at most 0.16 times the uncertainty.
+   the error is at most 0.16 times the uncertainty.  Near the vertical (linear drag at
+   ``beta`` 4.5-24, against the root of ``dL/dtheta`` from its closed-form velocity) the
+   step of a quarter of ``delta`` and no correction had left errors up to 5.8e-5 degrees
+   against a reported 1.8e-8; now they are below 5e-7, inside the reported uncertainty.
 4. **Near the vertical** (arc length only).  ``L`` is even about the vertical, so 90 degrees is
    always stationary; under strong drag the maximum lies within 1e-3 degrees of it, or at it.
    Where the bracket's argmax is 90 degrees, a grid in the distance from the vertical
@@ -64,9 +73,10 @@ reported uncertainty grows with it: ~2e-9 degrees at ``beta = 1e3``, ~5e-7 at ``
 Cost per point: with the caller's sweep for bracketing, the end angles (7 for the arc length,
 14 for the range; none where the sweep's maximum is inside its angles), 8 values for the
 bracket's slopes, 4 per Brent step (about 8 steps from a grid bracket, 5 to 6 from the
-quartic's) and 3 for the curvature; without it, the built-in grid (185 or 192 angles) on
-top.  A point whose maximum is near the vertical costs instead 34 values for the vertical
-grid, about 40 golden-section steps of one value and 2 to 68 values for the flat width.
+quartic's) and 7 for the polish and the uncertainty; without it, the built-in grid (185 or
+192 angles) on top.  A point whose maximum is near the vertical costs instead 34 values for
+the vertical grid, about 40 golden-section steps of one value and 2 to 68 values for the
+flat width.
 """
 
 from __future__ import annotations
@@ -84,6 +94,14 @@ Objective = Callable[[np.ndarray, np.ndarray], np.ndarray]
 #: Largest step of the five-point central difference, radians: truncation error
 #: O(h^4 F^(5)) ~ 1e-13 and rounding error O(eps F / h) ~ 1e-13 relative at this step.
 DIFF_STEP = 1e-3
+#: The difference step is at most this fraction of the distance from the vertical.  There
+#: ``L`` is not analytic (it goes as ``delta^2 ln delta`` in ``delta = pi/2 - theta``): the
+#: Taylor series about ``theta`` reaches only ``delta``, and the difference's truncation error
+#: grows as ``(h / delta)^4``.  With a quarter (arcmax 0.1) linear drag's optimum at
+#: ``beta = 12`` came out 5.8e-5 degrees low (its reported uncertainty: 1.8e-8); with a 16th
+#: and the truncation correction of :func:`_polish`, 5e-9 high.  A smaller step costs
+#: resolution where the noise term dominates, the last 1e-3 degrees before the vertical.
+VERTICAL_STEP = 1.0 / 16.0
 #: Tolerances of the root of the slope (absolute and relative, radians), as in arcmax 0.1.
 ROOT_XTOL = 1e-14
 ROOT_RTOL = 1e-14
@@ -185,8 +203,11 @@ OBJECTIVES: dict[str, ObjectiveSpec] = {
 
 
 def diff_step(theta: np.ndarray, fraction: float = 0.25) -> np.ndarray:
-    """The difference step ``min(DIFF_STEP, (pi/2 - theta)/4, fraction theta)``, radians."""
-    return np.minimum(DIFF_STEP, np.minimum(0.25 * (_RIGHT_ANGLE - theta), fraction * theta))
+    """The difference step ``min(DIFF_STEP, (pi/2 - theta) VERTICAL_STEP, fraction theta)``,
+    radians."""
+    return np.minimum(
+        DIFF_STEP, np.minimum(VERTICAL_STEP * (_RIGHT_ANGLE - theta), fraction * theta)
+    )
 
 
 def slope(
@@ -284,8 +305,7 @@ def maximise(
             sub = lambda i, t: objective(again[i], t)  # noqa: E731
             theta_star[again], uncertainty[again] = maximise(sub, again.size, kind)
             idx, root = idx[ok], root[ok]
-        theta_star[idx] = root
-        uncertainty[idx] = _curvature_uncertainty(
+        theta_star[idx], uncertainty[idx] = _polish(
             objective, idx, root, spec.step_fraction, spec.noise_ulps
         )
     return theta_star, uncertainty
@@ -460,16 +480,43 @@ def _vertex_estimate(
     return est, delta
 
 
-def _curvature_uncertainty(
+def _polish(
     objective: Objective, idx: np.ndarray, root: np.ndarray, fraction: float, noise_ulps: float
-) -> np.ndarray:
-    """``noise_ulps eps F / (h |F''|)`` in degrees: the engine's slope noise over the curvature."""
+) -> tuple[np.ndarray, np.ndarray]:
+    """The roots corrected for the difference's truncation error, and their uncertainty.
+
+    The five-point difference ``D(h) = F' + C h^4 + O(h^6)`` vanishes at ``root``, so there
+    ``F' = -C h^4``, and the same difference at twice the step measures it:
+    ``D(2h) - D(h) = 15 C h^4``.  One Newton step on ``F'`` moves the root by
+    ``D(2h) / (15 F'')`` (Richardson's extrapolation: error ``O(h^6)``).  The uncertainty in
+    degrees is ``(noise_ulps eps F / h + |D(2h)| / 15) / |F''|``: the engine's noise in the
+    slope, plus the whole correction, kept as a bound on what it may have left.  Where
+    ``|D(2h)|`` is within its own noise (3/4 of the slope's noise bound) there is no
+    truncation to measure: the root stays and the uncertainty is the noise term.  Seven
+    values a point (``root + h {-4, -2, -1, 0, 1, 2, 4}``).
+    """
     h = diff_step(root, fraction)
-    f = _pairs(objective, idx, root[:, None] + h[:, None] * np.array([-1.0, 0.0, 1.0]))
-    curvature = np.abs(f[:, 0] - 2.0 * f[:, 1] + f[:, 2]) / h**2
-    noise = noise_ulps * _EPS * f[:, 1] / h
+    f = _pairs(
+        objective,
+        idx,
+        root[:, None] + h[:, None] * np.array([-4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0]),
+    )
+    second = (f[:, 2] - 2.0 * f[:, 3] + f[:, 4]) / h**2
+    noise = noise_ulps * _EPS * f[:, 3] / h
+    twice = (f[:, 0] - 8.0 * f[:, 1] + 8.0 * f[:, 5] - f[:, 6]) / (24.0 * h)
+    # D(2h) carries up to 3/4 of D(h)'s noise bound (its weights sum to 18/24, against
+    # 18/12): only what stands above that is truncation.  Below it nothing is corrected and
+    # the uncertainty is the noise term alone, so away from the vertical the roots and
+    # uncertainties are those of the difference at h, independent of the last bits.
+    measured = np.where(np.abs(twice) > 0.75 * noise, twice, 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(curvature > 0, np.degrees(noise / curvature), np.inf)
+        shift = np.where(second < 0, measured / (15.0 * second), 0.0)
+        uncertainty = np.where(
+            second < 0, np.degrees((noise + np.abs(measured) / 15.0) / np.abs(second)), np.inf
+        )
+    # Never past the vertical, nor further than the difference's own reach (h).
+    polished = np.clip(root + np.clip(shift, -h, h), 0.0, _RIGHT_ANGLE)
+    return polished, uncertainty
 
 
 def _pairs(objective: Objective, idx: np.ndarray, theta: np.ndarray) -> np.ndarray:

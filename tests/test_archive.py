@@ -128,6 +128,45 @@ def test_one_altered_byte_of_the_compressed_file_is_reported(
     assert any("small/" in p for p in problems), problems  # names the member it broke in
 
 
+@pytest.mark.parametrize(
+    "damage", ["cut 1", "cut 8", "cut 12", "cut 20", "crc", "length", "garbage", "member"]
+)
+def test_a_damaged_gzip_container_is_reported(
+    small_archive: Path, tmp_path: Path, damage: str
+) -> None:
+    """tarfile stops at the tar's end and reads neither gzip's trailer nor what follows: a
+    file cut short by a few bytes, a wrong CRC or length, or data after the end had passed,
+    though ``tar -xzf`` refuses the first two kinds."""
+    import gzip
+
+    data = bytearray(small_archive.read_bytes())
+    if damage.startswith("cut"):
+        del data[-int(damage.split()[1]) :]
+    elif damage == "crc":
+        data[-6] ^= 0x01
+    elif damage == "length":
+        data[-2] ^= 0x01
+    elif damage == "garbage":
+        data += b"appended"
+    else:
+        data += gzip.compress(b"more", mtime=0)
+    copy = tmp_path / "damaged.tar.gz"
+    copy.write_bytes(bytes(data))
+    problems = verify_archive(copy)
+    assert problems and any("compressed stream" in p for p in problems), problems
+    assert cli_main(["verify", str(copy)]) == 1
+    assert verify_archive(small_archive) == []
+
+
+def test_a_renamed_top_folder_is_reported(small_archive: Path, tmp_path: Path) -> None:
+    """Every member moved from small/ to other/ kept every checksum, and restored it would
+    have made results/other/ of study 'small'."""
+    members = _members(small_archive.read_bytes())
+    moved = {"other/" + name.split("/", 1)[1]: data for name, data in members.items()}
+    problems = verify_archive(_repack(moved, tmp_path / "renamed.tar.gz"))
+    assert len(problems) == 1 and "not the study's name 'small'" in problems[0], problems
+
+
 def test_missing_and_unexpected_files(small_archive: Path, tmp_path: Path) -> None:
     members = _members(small_archive.read_bytes())
     gone = "small/figures/fig8_theta_max_vs_exponent.pdf"
@@ -231,7 +270,9 @@ def _manifest_archive(path: Path, manifest: bytes, files: dict[str, bytes] | Non
 def test_bad_manifest_entries_are_reported_not_raised(
     files: dict, entry: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    manifest = json.dumps({"format": "arcmax-archive-manifest/1", "files": files}).encode()
+    manifest = json.dumps(
+        {"format": "arcmax-archive-manifest/1", "algorithm": "sha256", "files": files}
+    ).encode()
     path = _manifest_archive(tmp_path / "bad.tar.gz", manifest)
     problems = verify_archive(path)
     assert any("unreadable manifest entry" in p and entry in p for p in problems), problems
@@ -242,7 +283,19 @@ def test_bad_manifest_entries_are_reported_not_raised(
 
 @pytest.mark.parametrize(
     "manifest",
-    [b"{not json", b'{"files": ["a.txt"]}', b'["files"]', b'{"nofiles": 1}', b"\xff\xfe"],
+    [
+        b"{not json",
+        b'{"files": ["a.txt"]}',
+        b'["files"]',
+        b'{"nofiles": 1}',
+        b"\xff\xfe",
+        # Fields taken on trust before: a digest it does not use, a format it does not read,
+        # a key twice (json.loads keeps the last).
+        b'{"format": "arcmax-archive-manifest/1", "algorithm": "md5", "files": {}}',
+        b'{"format": "other/1", "algorithm": "sha256", "files": {}}',
+        b'{"format": "arcmax-archive-manifest/1", "algorithm": "sha256", "files": {}, '
+        b'"files": {}}',
+    ],
 )
 def test_unreadable_manifests_are_reported(manifest: bytes, tmp_path: Path) -> None:
     problems = verify_archive(_manifest_archive(tmp_path / "bad.tar.gz", manifest))

@@ -35,6 +35,8 @@ MEMBER_MTIME = 0
 FILE_MODE = 0o644
 DIR_MODE = 0o755
 _CHUNK = 1 << 20
+#: The manifest's format tag; its digests are SHA-256.
+MANIFEST_FORMAT = "arcmax-archive-manifest/1"
 #: Largest manifest or crate metadata that verify reads into memory (64 MiB): the manifest of
 #: 10^5 files is about 15 MB.  A larger one is reported, not parsed.
 MAX_METADATA_BYTES = 64 << 20
@@ -72,7 +74,7 @@ def manifest_for(
     for name, source in sorted(files.items()):
         sha, size = known[name] if name in known else file_digest(source)
         listed[name] = {"sha256": sha, "size": size}
-    return {"format": "arcmax-archive-manifest/1", "algorithm": "sha256", "files": listed}
+    return {"format": MANIFEST_FORMAT, "algorithm": "sha256", "files": listed}
 
 
 def _info(name: str, size: int | None) -> tarfile.TarInfo:
@@ -218,6 +220,41 @@ def _unsafe(member: tarfile.TarInfo) -> str | None:
     return None
 
 
+def _check_gzip(path: str | os.PathLike[str]) -> list[str]:
+    """The compressed file itself: one gzip member, whole, with its CRC and length right.
+
+    ``tarfile`` stops reading at the tar's end-of-archive blocks and checks neither gzip's
+    trailer (CRC-32 and length) nor what follows it, so a truncated file, a wrong CRC, data
+    after the end, or a second gzip member would pass the member checks, and then ``tar``
+    refuses the file or reads more than the manifest lists.  This decompresses the file once
+    more, in chunks (bounded memory), with zlib checking the trailer.
+    """
+    inflate = zlib.decompressobj(wbits=16 + zlib.MAX_WBITS)  # gzip, trailer checked
+    after = b""
+    try:
+        with open(path, "rb") as raw:
+            while chunk := raw.read(_CHUNK):
+                if inflate.eof:
+                    after += chunk[:16]
+                    break
+                while chunk and not inflate.eof:
+                    inflate.decompress(chunk, _CHUNK)
+                    chunk = inflate.unconsumed_tail
+                after = inflate.unused_data if inflate.eof else b""
+            if inflate.eof and not after:
+                after = raw.read(16)
+    except zlib.error as err:
+        return [f"{path}: the compressed stream is damaged ({err}): tar would refuse it"]
+    if not inflate.eof:
+        return [f"{path}: the compressed stream ends early (truncated): tar would refuse it"]
+    if after:
+        return [
+            f"{path}: data after the end of the compressed stream (another gzip member or "
+            "appended bytes), which the manifest does not cover"
+        ]
+    return []
+
+
 def verify_archive(path: str | os.PathLike[str]) -> list[str]:
     """Check an archive against its manifest and its RO-Crate without extracting it.
 
@@ -235,8 +272,11 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
         (more than :data:`MAX_METADATA_BYTES`) or unreadable manifest or manifest entry,
         files of the manifest missing from the archive, files whose size or SHA-256 differ
         (altered), files not in the manifest (unexpected), disagreements between the files
-        and ``ro-crate-metadata.json`` (:func:`_check_crate`), and a damaged compressed
-        stream (with the member being read when it broke).
+        and ``ro-crate-metadata.json`` (:func:`_check_crate`), a damaged compressed
+        stream (with the member being read when it broke), a gzip container cut short,
+        with a wrong CRC or length, or followed by more data (:func:`_check_gzip`), a top
+        folder other than the study's name, and a manifest whose ``format`` or
+        ``algorithm`` is not this one's or with a key twice.
 
     Notes
     -----
@@ -306,6 +346,8 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
             f"{current}: the archive is damaged while reading this member "
             f"({type(err).__name__}: {err}); it and any later member cannot be checked"
         )
+    if not problems:  # a member that broke has been reported; this would only repeat it
+        problems += _check_gzip(path)
     problems += _check_duplicates(names)
     if len(tops) > 1:
         problems.append(f"archive has several top folders: {', '.join(sorted(tops))}")
@@ -318,6 +360,12 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
         return problems + bad
     problems += bad
     top = PurePosixPath(manifest_name).parts[0]
+    study = (consistency.config or {}).get("study")
+    if study is not None and top != str(study):
+        problems.append(
+            f"{top}/: the top folder is not the study's name {str(study)!r} (config.yaml): "
+            f"restored, it would be read as study {top!r}"
+        )
     seen = {}
     for name, value in digests.items():
         if name == manifest_name:
@@ -356,6 +404,16 @@ def _check_duplicates(names: Mapping[str, int]) -> list[str]:
     ]
 
 
+def _unique_keys(pairs: list[tuple[str, object]]) -> dict[str, object]:
+    """A JSON object, refused when a key repeats (json.loads would keep the last)."""
+    out: dict[str, object] = {}
+    for key, value in pairs:
+        if key in out:
+            raise ValueError(f"key {key!r} appears twice")
+        out[key] = value
+    return out
+
+
 def _read_manifest(
     name: str, raw: bytes | None
 ) -> tuple[dict[str, dict[str, object]] | None, list[str]]:
@@ -369,9 +427,13 @@ def _read_manifest(
             f"{name}: larger than {MAX_METADATA_BYTES} bytes, not read; cannot check the files"
         ]
     try:
-        listed = json.loads(raw)["files"]
+        manifest = json.loads(raw, object_pairs_hook=_unique_keys)
+        listed = manifest["files"]
         if not isinstance(listed, dict):
             raise TypeError("files is not a mapping")
+        for key, want in (("format", MANIFEST_FORMAT), ("algorithm", "sha256")):
+            if manifest.get(key) != want:
+                raise ValueError(f"{key} is {manifest.get(key)!r}, not {want!r}")
     except (ValueError, KeyError, TypeError, RecursionError) as err:
         return None, [f"{name}: unreadable manifest ({type(err).__name__}: {err})"]
     good: dict[str, dict[str, object]] = {}

@@ -103,3 +103,29 @@ def test_paths_of_many_samples_go_to_radau_without_runge_kutta(monkeypatch) -> N
     quadratic = make_medium("quadratic", n=1.0, v0=1.0, g=1.0)
     traj._integrated(quadratic, theta, _times(quadratic, theta, samples=200))
     assert calls and max(calls) * 199 <= traj.RK_MAX_STEPS
+
+
+@pytest.mark.parametrize(
+    ("n", "v0", "g"),
+    [(1e-12, 10.0, 9.81), (1e-6, 30.0, 9.81), (1.0, 1.0, 1.0), (1e-18, 1e18, 1e36)],
+)
+def test_linear_paths_hold_their_accuracy_under_weak_drag(n, v0, g) -> None:
+    """y = (v0 s + g/n)(1 - e^{-nt})/n - g t/n cancels terms ~1/beta times y: at beta =
+    1e-12 it lost 4 digits, and the path of n = 1e-18, v0 = 1e18, g = 1e36 (beta = 1e-36)
+    came out 1e20 m high, crashing Fig. 2's layout.  Against the closed form in 60 digits."""
+    import mpmath as mp
+
+    from arcmax.paths import trajectory
+
+    frame = trajectory("linear", [math.radians(48.0)], n=n, v0=v0, g=g, samples=50)
+    theta = mp.radians(48)
+    with mp.workdps(60):
+        nn, vv, gg = mp.mpf(n), mp.mpf(v0), mp.mpf(g)
+        want_x, want_y = [], []
+        for t in frame["t"]:
+            decay = -mp.expm1(-nn * mp.mpf(t)) / nn
+            want_x.append(float(vv * mp.cos(theta) * decay))
+            want_y.append(float((vv * mp.sin(theta) + gg / nn) * decay - gg * mp.mpf(t) / nn))
+    extent = v0 * v0 / g
+    np.testing.assert_allclose(frame["x"], want_x, rtol=0, atol=1e-14 * extent)
+    np.testing.assert_allclose(frame["y"], want_y, rtol=0, atol=1e-14 * extent)

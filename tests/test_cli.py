@@ -205,3 +205,30 @@ def test_check_config_names_file_and_line_of_a_yaml_error(tmp_path, capsys):
         assert "g = -1.0: must be > 0" in capsys.readouterr().err
     finally:
         os.chdir(cwd)
+
+
+@pytest.mark.parametrize(
+    ("args", "shown"),
+    [
+        # Rounded to 12 digits, the refused angle had read "got 90".
+        (
+            ["sweep", "--model", "linear", "--n", "1", "--angles", "90.0000000000001"],
+            "got 90.0000000000001;",
+        ),
+        # The count of a step of 1e-300 had filled 300 digits.
+        (
+            ["sweep", "--model", "linear", "--n", "1", "--angles", "10:80:1e-300"],
+            "gives about 7e+301 angles",
+        ),
+        (
+            ["sweep", "--model", "linear", "--n", "1", "--angles", "10:80:0.0001"],
+            "gives 700001 angles",
+        ),
+        # %g had shown beta = 1000001 as 1e+06, the limit it exceeds.
+        (["optimum", "--model", "quadratic", "--n", "1000001"], "beta = n*v0**p/g = 1000001 "),
+    ],
+)
+def test_refusals_show_the_value_refused(args, shown, capsys):
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert shown in err and len(err) < 300, err

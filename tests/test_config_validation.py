@@ -115,6 +115,9 @@ CASES = {
         "16384 shards",
         "shard_size must be >= 2",
     ],
+    # pandas took a long row's leading cells as its index: "model = '1'" named the wrong cell.
+    "sheet_extra_cells": ["extra_cells.tsv", "row 2: 6 tab-separated cells", "header has 4"],
+    "sheet_is_a_folder": ["grid_sheet = ", "configs/sheets': a folder, not a file"],
 }
 
 

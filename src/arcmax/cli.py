@@ -156,7 +156,7 @@ def parse_angles(spec: str) -> np.ndarray:
         ) from None
     for value in degrees:
         if not (math.isfinite(value) and 0.0 < value <= 90.0):
-            raise ValueError(f"--angles: got {_plain(value)}; each angle must lie in (0, 90] deg")
+            raise ValueError(f"--angles: got {value!r}; each angle must lie in (0, 90] deg")
     return np.array(degrees)
 
 

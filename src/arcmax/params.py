@@ -219,7 +219,7 @@ def make_medium(
     medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
     if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
         raise ValueError(
-            f"the drag number beta = n*v0**p/g = {medium.beta:.6g} (n={n!r}, v0={v0!r}, "
+            f"the drag number beta = n*v0**p/g = {medium.beta:.12g} (n={n!r}, v0={v0!r}, "
             f"g={g!r}, p={p_:g}) exceeds {BETA_MAX:g}, the largest for which the accuracy "
             "is promised"
         )

@@ -70,15 +70,18 @@ def angle_grid_deg(start: float, stop: float, step: float) -> tuple[float, ...]:
         raise ConfigError(
             f"angles.start = {start!r} with angles.stop = {stop!r}: start must be <= stop"
         )
-    count = round((stop - start) / step)
-    if count + 1 > MAX_ANGLES:
+    ratio = (stop - start) / step
+    if ratio + 1 > MAX_ANGLES:
+        count = round(ratio) if ratio < 1e15 else None
+        many = f"{count + 1}" if count is not None else f"about {ratio:.3g}"
         # The smallest step that keeps the grid within the cap, rounded *up* so that the hint
         # is itself allowed (and never the step just refused).
         hint = _round_up((stop - start) / (MAX_ANGLES - 1))
         raise ConfigError(
-            f"angles.step = {step!r}: gives {count + 1} angles from {start!r} to {stop!r}; "
+            f"angles.step = {step!r}: gives {many} angles from {start!r} to {stop!r}; "
             f"at most {MAX_ANGLES} are allowed (use a step >= {hint:g})"
         )
+    count = round(ratio)
     # Close on stop to a relative 1e-9, and to a thousandth of a step when the step is finer
     # (else a step of 1e-11 would "close" anywhere within 1e-9), plus float rounding.
     tolerance = min(_ANGLE_CLOSURE_RTOL * max(1.0, stop), 1e-3 * step) + 8 * math.ulp(stop)

@@ -246,6 +246,31 @@ def _sheet_bounds(sheet_schema: str | Path | None) -> dict[str, Mapping[str, Any
     return dict(_load_yaml(sheet_schema).get("properties", {}))
 
 
+def _check_row_widths(path: Path, where: str) -> None:
+    """Refuse a row with more cells than the header has columns.
+
+    pandas would take the extra leading cells of such a row as its index and read the rest
+    shifted, so that the error named the wrong column (``model = '1'``).
+    """
+    width = None
+    row = 0
+    with open(path, encoding="utf-8", errors="replace", newline="") as lines:
+        for line in lines:  # (undecodable bytes: the table reader refuses the file)
+            text = line.rstrip("\r\n")
+            if not text.strip() or text.lstrip().startswith("#"):
+                continue
+            cells = len(text.split("\t"))
+            if width is None:
+                width = cells
+                continue
+            row += 1
+            if cells > width:
+                raise ConfigError(
+                    f"{where} row {row}: {cells} tab-separated cells, but the header has "
+                    f"{width} columns ({', '.join(SHEET_COLUMNS)})"
+                )
+
+
 def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
     """Points of a grid sheet (TSV, one row per point, columns model, n, v0, p), in row order.
 
@@ -257,8 +282,11 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
     import pandas as pd
 
     where = f"grid_sheet {str(path)!r}"
+    if path.is_dir():
+        raise ConfigError(f"grid_sheet = {str(path)!r}: a folder, not a file")
     if not path.is_file():
         raise ConfigError(f"grid_sheet = {str(path)!r}: no such file")
+    _check_row_widths(path, where)
     try:
         frame = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False, comment="#")
     except pd.errors.EmptyDataError:

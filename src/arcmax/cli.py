@@ -107,6 +107,13 @@ def _plain(value: float) -> str:
     return f"{float(value):.12g}"
 
 
+def _exact(value: float) -> str:
+    """:func:`_plain` where it gives the value back, else every digit: a refused value must
+    read as what was refused (``90.0000000000001``, not ``90``)."""
+    text = _plain(value)
+    return text if float(text) == float(value) else repr(float(value))
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with a one-line error and exit status 2."""
 
@@ -156,7 +163,7 @@ def parse_angles(spec: str) -> np.ndarray:
         ) from None
     for value in degrees:
         if not (math.isfinite(value) and 0.0 < value <= 90.0):
-            raise ValueError(f"--angles: got {value!r}; each angle must lie in (0, 90] deg")
+            raise ValueError(f"--angles: got {_exact(value)}; each angle must lie in (0, 90] deg")
     return np.array(degrees)
 
 

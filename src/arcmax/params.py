@@ -218,8 +218,12 @@ def make_medium(
             )
     medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
     if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
+        # Six digits where they give beta back, else twelve: 1000001 must not read "1e+06".
+        shown = f"{medium.beta:.6g}"
+        if float(shown) != medium.beta:
+            shown = f"{medium.beta:.12g}"
         raise ValueError(
-            f"the drag number beta = n*v0**p/g = {medium.beta:.12g} (n={n!r}, v0={v0!r}, "
+            f"the drag number beta = n*v0**p/g = {shown} (n={n!r}, v0={v0!r}, "
             f"g={g!r}, p={p_:g}) exceeds {BETA_MAX:g}, the largest for which the accuracy "
             "is promised"
         )

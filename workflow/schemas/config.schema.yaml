@@ -224,12 +224,13 @@ properties:
     properties:
       trajectory_angles:
         type: array
-        description: Launch angles of the trajectory figures, degrees, in (0, 90].
+        description: Launch angles of the trajectory figures, degrees, in (0, 90], each once.
         items:
           type: number
           exclusiveMinimum: 0
           maximum: 90
         minItems: 1
+        uniqueItems: true
         default: [30, 48, 66, 84]
       featured:
         type: object

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
+from arcmax.core.linear import _p2
 from arcmax.engine import evaluate
 from arcmax.models import MODEL_TABLE
 from arcmax.params import LaunchProblem, check_angles, make_medium
@@ -37,31 +38,13 @@ def _closed_form(
     if not MODEL_TABLE[medium.model].has_drag or n == 0.0:
         return v0 * c * t, v0 * s * t - 0.5 * g * t**2
     # x = v0 c (1 - e^{-nt})/n,  y = (v0 s + g/n)(1 - e^{-nt})/n - g t/n
-    #                              = v0 s (1 - e^{-nt})/n - g t^2 phi2(nt).
-    # The first form of y cancels: (g/n)((1 - e^{-nt})/n - t) is a difference of two terms
-    # ~1/beta times y (relative error ~eps/beta: 2e-4 at beta = 1e-12, and the path of
-    # n = 1e-18, v0 = 1e18, g = 1e36 came out 1e20 m high); phi2 has no cancellation.
+    #                              = v0 s (1 - e^{-nt})/n - g t^2 p2(-nt),
+    # p2(x) = (e^x - 1 - x)/x^2 (the linear engine's, without cancellation).  The first form
+    # of y cancels: (g/n)((1 - e^{-nt})/n - t) is a difference of two terms ~1/beta times y
+    # (relative error ~eps/beta: 2e-4 at beta = 1e-12, and the path of n = 1e-18, v0 = 1e18,
+    # g = 1e36 came out 1e20 m high).
     decay = -np.expm1(-n * t) / n
-    return v0 * c * decay, v0 * s * decay - g * t**2 * _phi2(n * t)
-
-
-def _phi2(w: np.ndarray) -> np.ndarray:
-    """``(e^{-w} - 1 + w) / w^2``, accurate to a few ulps for ``w >= 0`` (1/2 at 0).
-
-    The series ``sum_k (-w)^k / (k + 2)!`` below ``w = 0.5`` (20 terms: error below 1e-20),
-    ``(expm1(-w) + w) / w^2`` above it, where its cancellation costs at most ~4 ulps.
-    """
-    w = np.asarray(w, dtype=float)
-    small = w < 0.5
-    ws = np.where(small, w, 0.0)
-    series = np.zeros_like(ws)
-    term = np.full_like(ws, 0.5)  # k = 0: 1/2!
-    for k in range(20):
-        series += term
-        term = term * (-ws) / (k + 3)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        direct = (np.expm1(-w) + w) / (w * w)
-    return np.where(small, series, direct)
+    return v0 * c * decay, v0 * s * decay - g * t**2 * _p2(-n * t)
 
 
 #: Exponents of the models whose paths have closed forms (vacuum p = 0, linear p = 1); the

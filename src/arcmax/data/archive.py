@@ -230,19 +230,13 @@ def _check_gzip(path: str | os.PathLike[str]) -> list[str]:
     more, in chunks (bounded memory), with zlib checking the trailer.
     """
     inflate = zlib.decompressobj(wbits=16 + zlib.MAX_WBITS)  # gzip, trailer checked
-    after = b""
     try:
         with open(path, "rb") as raw:
-            while chunk := raw.read(_CHUNK):
-                if inflate.eof:
-                    after += chunk[:16]
-                    break
+            while not inflate.eof and (chunk := raw.read(_CHUNK)):
                 while chunk and not inflate.eof:
-                    inflate.decompress(chunk, _CHUNK)
+                    inflate.decompress(chunk, _CHUNK)  # output bounded, then discarded
                     chunk = inflate.unconsumed_tail
-                after = inflate.unused_data if inflate.eof else b""
-            if inflate.eof and not after:
-                after = raw.read(16)
+            after = inflate.unused_data + raw.read(1) if inflate.eof else b""
     except zlib.error as err:
         return [f"{path}: the compressed stream is damaged ({err}): tar would refuse it"]
     if not inflate.eof:

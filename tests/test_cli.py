@@ -196,6 +196,11 @@ def test_check_config_names_file_and_line_of_a_yaml_error(tmp_path, capsys):
         assert main(["check-config", str(bad)]) == 2
         err = capsys.readouterr().err
         assert f"{bad}:4:4: not valid YAML" in err and err.count("\n") == 1
+        twice = tmp_path / "twice.yaml"
+        twice.write_text("study: twice\ng: 1.0\ng: 2.0\n")
+        assert main(["check-config", str(twice)]) == 2
+        err = capsys.readouterr().err
+        assert f"{twice}:3:1: not valid YAML: key 'g' given twice" in err, err
         good = main(["check-config", "config/studies/survey.yaml"])
         out = capsys.readouterr().out
         assert good == 0 and "study 'survey'" in out and "78 points" in out

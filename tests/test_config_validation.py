@@ -500,6 +500,47 @@ def test_yaml_syntax_error_names_file_and_line(tmp_path) -> None:
     assert yaml_syntax_error(REPO / "config" / "config.yaml") is None
 
 
+def test_yaml_key_given_twice_is_refused_with_both_lines(tmp_path) -> None:
+    """PyYAML keeps the last of a repeated key: the study would run n = [2.0] without a word."""
+    twice = tmp_path / "twice.yaml"
+    twice.write_text("study: x\ngrid:\n  model: [linear]\n  n: [1.0]\n  n: [2.0]\n  v0: [1.0]\n")
+    assert yaml.safe_load(twice.read_text())["grid"]["n"] == [2.0]  # what Snakemake would run
+    message = yaml_syntax_error(twice)
+    assert message == (
+        f"{twice}:5:3: not valid YAML: key 'n' given twice in one mapping (first at line 4); "
+        "give each key once"
+    )
+    flow = tmp_path / "flow.yaml"
+    flow.write_text("study: x\nfit: {degrees: [3], degrees: [4]}\n")
+    assert "key 'degrees' given twice" in yaml_syntax_error(flow)
+    top = tmp_path / "top.yaml"
+    top.write_text("study: x\ng: 1.0\nstudy: y\n")
+    assert yaml_syntax_error(top).startswith(f"{top}:3:1: not valid YAML: key 'study' given")
+    # A merge key's values may be overridden (YAML's `<<`), and the same key in two mappings
+    # is two keys.
+    merged = tmp_path / "merged.yaml"
+    merged.write_text("a: &base {x: 1, y: 2}\nb:\n  <<: *base\n  x: 3\nc: {x: 1}\n")
+    assert yaml_syntax_error(merged) is None
+    assert yaml.safe_load(merged.read_text())["b"] == {"x": 3, "y": 2}
+
+
+def test_yaml_key_given_twice_in_a_study_file_stops_snakemake(tmp_path) -> None:
+    project = make_project(tmp_path / "p")
+    (project / "twice.yaml").write_text(
+        "study: twice\ngrid:\n  model: [linear]\n  n: [1.0]\n  v0: [1.0]\n  n: [2.0]\n"
+    )
+    done = run_snakemake(project, "--cores", "1", configfile="twice.yaml", timeout=120)
+    output = done.stdout + done.stderr
+    assert done.returncode != 0
+    lines = [line for line in output.splitlines() if line.startswith("arcmax: config error:")]
+    assert lines == [
+        "arcmax: config error: twice.yaml:6:3: not valid YAML: key 'n' given twice in one "
+        "mapping (first at line 4); give each key once"
+    ], output
+    assert "Traceback" not in output and "Building DAG" not in output
+    assert not (project / "results" / "twice").exists() and not (project / "logs").exists()
+
+
 def test_yaml_syntax_error_in_default_config_stops_snakemake_with_file_and_line(tmp_path) -> None:
     project = make_project(tmp_path / "p")
     config = project / "config" / "config.yaml"

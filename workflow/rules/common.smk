@@ -11,6 +11,7 @@ from arcmax.study import (
     replace_grid,
     resolved_config,
     study_summary,
+    yaml_syntax_error,
 )
 
 
@@ -27,6 +28,11 @@ def _load_study():
         if main:
             print(f"arcmax: warning: {message}", file=sys.stderr)
 
+    # Snakemake has parsed the study files, keeping the last of a key given twice; refuse that
+    # (config/config.yaml is checked by the Snakefile, before Snakemake reads it).
+    for path in workflow.overwrite_configfiles or ():
+        if problem := yaml_syntax_error(os.path.relpath(path)):
+            sys.exit(f"arcmax: config error: {problem}")
     try:
         inherited = replace_grid(config, workflow.config_settings.overwrite_config)
         study = load_study(

@@ -136,16 +136,52 @@ def _parse_yaml(text: str) -> Any:
     return _PARSED_YAML[text]
 
 
+def _unique_key_loader() -> type:
+    """A safe YAML loader that refuses a key given twice in one mapping.
+
+    YAML requires the keys of a mapping to be unique, but PyYAML (and so Snakemake) keeps the
+    last of them: a study file that gives ``n`` twice would silently run the second list.
+    Keys merged in with ``<<: *anchor`` may be overridden, as YAML's merge key allows.
+    """
+    import yaml
+
+    class UniqueKeyLoader(yaml.SafeLoader):
+        def construct_mapping(self, node, deep=False):
+            if isinstance(node, yaml.MappingNode):
+                seen: dict[Any, Any] = {}
+                for key_node, _ in node.value:
+                    if key_node.tag == "tag:yaml.org,2002:merge":
+                        continue  # `<<: *anchor`: keys given here override merged ones
+                    key = self.construct_object(key_node, deep=True)
+                    try:
+                        first = seen.setdefault(key, key_node.start_mark)
+                    except TypeError:  # an unhashable key: the base class reports it
+                        continue
+                    if first is not key_node.start_mark:
+                        raise yaml.constructor.ConstructorError(
+                            None,
+                            None,
+                            f"key {key!r} given twice in one mapping (first at line "
+                            f"{first.line + 1}); give each key once",
+                            key_node.start_mark,
+                        )
+            return super().construct_mapping(node, deep=deep)
+
+    return UniqueKeyLoader
+
+
 def yaml_syntax_error(path: str | Path) -> str | None:
     """The YAML syntax error of a config file, with file, line and column; None if it parses.
 
-    Snakemake's own message ("Config file is not valid JSON or YAML") names neither.
+    Snakemake's own message ("Config file is not valid JSON or YAML") names neither.  A key
+    given twice in one mapping is an error too (YAML requires unique keys; PyYAML, and so
+    Snakemake, would keep the last one silently).
     """
     import yaml
 
     try:
         with open(path, encoding="utf-8") as fh:
-            yaml.safe_load(fh)
+            yaml.load(fh, Loader=_unique_key_loader())  # a safe loader
     except OSError as err:
         return f"{path}: cannot be read ({err.strerror})"
     except yaml.YAMLError as err:

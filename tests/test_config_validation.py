@@ -118,6 +118,12 @@ CASES = {
     # pandas took a long row's leading cells as its index: "model = '1'" named the wrong cell.
     "sheet_extra_cells": ["extra_cells.tsv", "row 2: 6 tab-separated cells", "header has 4"],
     "sheet_is_a_folder": ["grid_sheet = ", "configs/sheets': a folder, not a file"],
+    # pandas renamed the second n to n.1, and the error named a column the file lacks.
+    "sheet_column_twice": [
+        "column_twice.tsv",
+        "names column 'n' twice",
+        "model, n, v0, p, each once",
+    ],
     # Accepted before, as fit.degrees repeats were not: the same curve drawn twice.
     "trajectory_angles_repeat": ["plots.trajectory_angles", "must not repeat a value"],
 }

@@ -247,10 +247,11 @@ def _sheet_bounds(sheet_schema: str | Path | None) -> dict[str, Mapping[str, Any
 
 
 def _check_row_widths(path: Path, where: str) -> None:
-    """Refuse a row with more cells than the header has columns.
+    """Refuse a header that names a column twice, and a row with more cells than it has.
 
-    pandas would take the extra leading cells of such a row as its index and read the rest
-    shifted, so that the error named the wrong column (``model = '1'``).
+    pandas would rename a second ``n`` to ``n.1``, and take the extra leading cells of a long
+    row as its index and read the rest shifted, so that the error named a column the file
+    does not have (``n.1``) or the wrong one (``model = '1'``).
     """
     width = None
     row = 0
@@ -262,6 +263,13 @@ def _check_row_widths(path: Path, where: str) -> None:
             cells = len(text.split("\t"))
             if width is None:
                 width = cells
+                names = [name.strip() for name in text.split("\t")]
+                twice = [name for i, name in enumerate(names) if name in names[:i]]
+                if twice:
+                    raise ConfigError(
+                        f"{where}: the header names column {twice[0]!r} twice; the columns "
+                        f"must be {', '.join(SHEET_COLUMNS)}, each once"
+                    )
                 continue
             row += 1
             if cells > width:

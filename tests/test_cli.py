@@ -95,6 +95,12 @@ def test_angle_grid_includes_stop():
         (["sweep", "--model", "linear", "--angles", "1:5:1", "-o", "x.txt"], [".parquet or .csv"]),
         (["verify"], ["archive"]),
         ([], ["command"]),
+        # Python's float reads these as 10 and 5: a number is digits, dot and exponent only.
+        (["optimum", "--model", "linear", "--n", "1_0"], ["--n", "invalid number", "'1_0'"]),
+        (["optimum", "--model", "linear", "--v0", "\u0665"], ["--v0", "invalid number"]),
+        (["sweep", "--model", "linear", "--angles", "1_0,20"], ["'1_0,20'", "degrees"]),
+        (["sweep", "--model", "linear", "--angles", "1:2_0:1"], ["numbers", "'1:2_0:1'"]),
+        (["optimum", "--model", "linear", "--n", "infinity"], ["n must be a finite"]),
     ],
 )
 def test_bad_arguments_exit_nonzero_with_one_line(args, words, capsys):
@@ -237,3 +243,18 @@ def test_refusals_show_the_value_refused(args, shown, capsys):
     assert main(args) == 2
     err = capsys.readouterr().err
     assert shown in err and len(err) < 300, err
+
+
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [("1", 1.0), ("-2", -2.0), (".5", 0.5), ("5.", 5.0), ("1e-3", 1e-3), ("2.5E+2", 250.0)],
+)
+def test_numbers_in_every_plain_spelling_are_read(text, value, capsys):
+    assert main(["optimum", "--model", "linear", "--n", "1", "--v0", text, "--json"]) == (
+        0 if value > 0 else 2
+    )
+    out, err = capsys.readouterr()
+    if value > 0:
+        assert json.loads(out)["v0"] == value
+    else:
+        assert "v0 must be > 0" in err

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -114,6 +115,29 @@ def _exact(value: float) -> str:
     return text if float(text) == float(value) else repr(float(value))
 
 
+#: A number as the CLI takes it: digits with an optional dot and exponent (``1e-3``, ``.5``,
+#: ``-2``), or inf/nan for the value checks to refuse by name.  Python's ``float`` also takes
+#: ``1_0`` (10) and other scripts' digits; the grid sheet refuses them.
+_NUMBER = re.compile(
+    r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?(inf|infinity|nan)", re.I
+)
+
+
+def _number(text: str) -> float:
+    """One number of the command line (:data:`_NUMBER`); ValueError naming it otherwise."""
+    if not _NUMBER.fullmatch(text.strip()):
+        raise ValueError(f"not a number: {text!r}")
+    return float(text)
+
+
+def _number_arg(text: str) -> float:
+    """:func:`_number` for argparse, whose message then reads "invalid number value: '1_0'"."""
+    return _number(text)
+
+
+_number_arg.__name__ = "number"
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with a one-line error and exit status 2."""
 
@@ -143,7 +167,7 @@ def parse_angles(spec: str) -> np.ndarray:
         if len(parts) != 3:
             raise ValueError(f"--angles must be start:stop:step in degrees, got {spec!r}")
         try:
-            start, stop, step = (float(x) for x in parts)
+            start, stop, step = (_number(x) for x in parts)
         except ValueError:
             raise ValueError(f"--angles must hold numbers, got {spec!r}") from None
         if not all(math.isfinite(x) for x in (start, stop, step)):
@@ -156,7 +180,7 @@ def parse_angles(spec: str) -> np.ndarray:
     if len(items) > MAX_ANGLES:
         raise ValueError(f"--angles lists {len(items)} angles; at most {MAX_ANGLES} are allowed")
     try:
-        degrees = [float(x) for x in items]
+        degrees = [_number(x) for x in items]
     except ValueError:
         raise ValueError(
             f"--angles must be start:stop:step or a comma list of degrees, got {spec!r}"
@@ -171,15 +195,17 @@ def _medium_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", required=True, choices=MODELS, help="drag model")
     parser.add_argument(
         "--n",
-        type=float,
+        type=_number_arg,
         default=None,
         help="drag strength n >= 0 (1/s for linear, 1/m for quadratic; default 0)",
     )
-    parser.add_argument("--v0", type=float, default=1.0, help="launch speed, m/s (default 1)")
-    parser.add_argument("--g", type=float, default=1.0, help="gravity, m/s^2 (default 1)")
+    parser.add_argument(
+        "--v0", type=_number_arg, default=1.0, help="launch speed, m/s (default 1)"
+    )
+    parser.add_argument("--g", type=_number_arg, default=1.0, help="gravity, m/s^2 (default 1)")
     parser.add_argument(
         "--p",
-        type=float,
+        type=_number_arg,
         default=None,
         help=f"velocity exponent, model {FREE_MODEL!r} only ({P_RANGE[0]:g}-{P_RANGE[1]:g})",
     )

@@ -530,6 +530,37 @@ def test_yaml_key_given_twice_is_refused_with_both_lines(tmp_path) -> None:
     assert yaml.safe_load(merged.read_text())["b"] == {"x": 3, "y": 2}
 
 
+@pytest.mark.parametrize(
+    ("text", "read_as"),
+    [
+        ("010", "8"),
+        ("1:30", "90"),
+        ("1_0", "10"),
+        ("0x10", "16"),
+        ("0b11", "3"),
+        ("1_0.5", "10.5"),
+    ],
+)
+def test_yaml_numbers_that_yaml_1_1_reads_its_own_way_are_refused(tmp_path, text, read_as):
+    """PyYAML (YAML 1.1) reads v0: [010] as 8: octal, where YAML 1.2 reads 10."""
+    study = tmp_path / "study.yaml"
+    study.write_text(f"study: x\ngrid:\n  model: [linear]\n  n: [1.0]\n  v0: [{text}]\n")
+    assert yaml.safe_load(study.read_text())["grid"]["v0"] == [float(read_as)]
+    assert yaml_syntax_error(study) == (
+        f"{study}:5:8: not valid YAML: {text} is read as {read_as} by YAML 1.1 (PyYAML, which "
+        "Snakemake reads configs with); write the number in plain decimal digits, with an "
+        "optional dot and exponent"
+    )
+
+
+def test_yaml_numbers_in_plain_spellings_pass(tmp_path) -> None:
+    plain = tmp_path / "plain.yaml"
+    plain.write_text("a: [1, -2, +3, 0, -0, 1.5, .5, 5., 01.5, 1.0e+3, -.inf, .nan, '010']\n")
+    assert yaml_syntax_error(plain) is None
+    for path in [REPO / "config" / "config.yaml", *(REPO / "config" / "studies").glob("*.yaml")]:
+        assert yaml_syntax_error(path) is None, path
+
+
 def test_yaml_key_given_twice_in_a_study_file_stops_snakemake(tmp_path) -> None:
     project = make_project(tmp_path / "p")
     (project / "twice.yaml").write_text(

@@ -136,16 +136,26 @@ def _parse_yaml(text: str) -> Any:
     return _PARSED_YAML[text]
 
 
-def _unique_key_loader() -> type:
-    """A safe YAML loader that refuses a key given twice in one mapping.
+#: The numbers that YAML 1.1 (PyYAML, and so Snakemake) and YAML 1.2 read alike: plain
+#: decimal digits, with an optional dot and exponent, and ``.inf``/``.nan``.
+_PLAIN_YAML_NUMBER = re.compile(
+    r"[-+]?(0|[1-9][0-9]*)|[-+]?(\.[0-9]+|[0-9]+\.[0-9]*)([eE][-+]?[0-9]+)?"
+    r"|[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN)"
+)
+
+
+def _strict_loader() -> type:
+    """A safe YAML loader that refuses a key given twice, and numbers YAML 1.1 reads its way.
 
     YAML requires the keys of a mapping to be unique, but PyYAML (and so Snakemake) keeps the
     last of them: a study file that gives ``n`` twice would silently run the second list.
-    Keys merged in with ``<<: *anchor`` may be overridden, as YAML's merge key allows.
+    Keys merged in with ``<<: *anchor`` may be overridden, as YAML's merge key allows.  PyYAML
+    also reads ``010`` as 8 (octal), ``1:30`` as 90 (base 60), ``1_0`` as 10 and ``0x10`` as
+    16, where YAML 1.2 and every other reader differ or take a string.
     """
     import yaml
 
-    class UniqueKeyLoader(yaml.SafeLoader):
+    class StrictLoader(yaml.SafeLoader):
         def construct_mapping(self, node, deep=False):
             if isinstance(node, yaml.MappingNode):
                 seen: dict[Any, Any] = {}
@@ -167,7 +177,28 @@ def _unique_key_loader() -> type:
                         )
             return super().construct_mapping(node, deep=deep)
 
-    return UniqueKeyLoader
+        def _plain_number(self, node, construct):
+            value = construct(self, node)
+            if node.style is None and not _PLAIN_YAML_NUMBER.fullmatch(node.value):
+                raise yaml.constructor.ConstructorError(
+                    None,
+                    None,
+                    f"{node.value} is read as {value!r} by YAML 1.1 (PyYAML, which Snakemake "
+                    "reads configs with); write the number in plain decimal digits, with "
+                    "an optional dot and exponent",
+                    node.start_mark,
+                )
+            return value
+
+    StrictLoader.add_constructor(
+        "tag:yaml.org,2002:int",
+        lambda self, node: self._plain_number(node, yaml.SafeLoader.construct_yaml_int),
+    )
+    StrictLoader.add_constructor(
+        "tag:yaml.org,2002:float",
+        lambda self, node: self._plain_number(node, yaml.SafeLoader.construct_yaml_float),
+    )
+    return StrictLoader
 
 
 def yaml_syntax_error(path: str | Path) -> str | None:
@@ -175,13 +206,14 @@ def yaml_syntax_error(path: str | Path) -> str | None:
 
     Snakemake's own message ("Config file is not valid JSON or YAML") names neither.  A key
     given twice in one mapping is an error too (YAML requires unique keys; PyYAML, and so
-    Snakemake, would keep the last one silently).
+    Snakemake, would keep the last one silently), and so is a number that PyYAML reads by
+    YAML 1.1's rules where YAML 1.2 differs (``010`` as 8, ``1:30`` as 90, ``1_0`` as 10).
     """
     import yaml
 
     try:
         with open(path, encoding="utf-8") as fh:
-            yaml.load(fh, Loader=_unique_key_loader())  # a safe loader
+            yaml.load(fh, Loader=_strict_loader())  # a safe loader
     except OSError as err:
         return f"{path}: cannot be read ({err.strerror})"
     except yaml.YAMLError as err:

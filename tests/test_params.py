@@ -239,3 +239,21 @@ def test_negative_zero_drag_is_echoed_as_zero():
     assert math.copysign(1.0, best["n"]) == 1.0
     assert make_medium("linear", n=-0.0).n == 0.0
     assert math.copysign(1.0, make_medium("linear", n=-0.0).n) == 1.0
+
+
+@pytest.mark.parametrize(
+    ("value", "digits", "text"),
+    [
+        (0.0, 12, "0"),
+        (1e7, 6, "1e+07"),
+        (1000001.0, 6, "1000001"),  # not "1e+06", the limit it exceeds
+        (90.0000000000001, 12, "90.0000000000001"),  # not "90"
+        (0.1 + 0.2, 12, "0.30000000000000004"),
+        (2.5, 6, "2.5"),
+    ],
+)
+def test_shown_number_gives_the_value_back(value, digits, text):
+    from arcmax.params import shown_number
+
+    assert shown_number(value, digits) == text
+    assert float(shown_number(value, digits)) == value

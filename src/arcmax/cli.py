@@ -108,13 +108,6 @@ def _plain(value: float) -> str:
     return f"{float(value):.12g}"
 
 
-def _exact(value: float) -> str:
-    """:func:`_plain` where it gives the value back, else every digit: a refused value must
-    read as what was refused (``90.0000000000001``, not ``90``)."""
-    text = _plain(value)
-    return text if float(text) == float(value) else repr(float(value))
-
-
 #: A number as the CLI takes it: digits with an optional dot and exponent (``1e-3``, ``.5``,
 #: ``-2``), or inf/nan for the value checks to refuse by name.  Python's ``float`` also takes
 #: ``1_0`` (10) and other scripts' digits; the grid sheet refuses them.
@@ -159,6 +152,7 @@ def parse_angles(spec: str) -> np.ndarray:
     ValueError
         One line naming ``--angles``, the value (as a plain number) and what is allowed.
     """
+    from arcmax.params import shown_number
     from arcmax.study import MAX_ANGLES, ConfigError, angle_grid_deg
 
     spec = spec.strip()
@@ -187,7 +181,9 @@ def parse_angles(spec: str) -> np.ndarray:
         ) from None
     for value in degrees:
         if not (math.isfinite(value) and 0.0 < value <= 90.0):
-            raise ValueError(f"--angles: got {_exact(value)}; each angle must lie in (0, 90] deg")
+            raise ValueError(
+                f"--angles: got {shown_number(value)}; each angle must lie in (0, 90] deg"
+            )
     return np.array(degrees)
 
 

@@ -26,6 +26,7 @@ __all__ = [
     "LaunchProblem",
     "check_angles",
     "make_medium",
+    "shown_number",
 ]
 
 #: Largest dimensionless drag number ``beta = n v0^p / g`` for which the accuracy is promised
@@ -111,6 +112,22 @@ _NOT_REAL = (
     np.timedelta64,
     np.datetime64,
 )
+
+
+def shown_number(value: float, digits: int = 12) -> str:
+    """``value`` in ``digits`` significant digits where they give it back, else in full.
+
+    For messages that show a refused value: it must read as what was refused, so
+    ``1000001`` does not read ``1e+06`` (the limit it exceeds) and ``90.0000000000001`` does
+    not read ``90``, while ``0`` and ``1e+07`` keep their short form.  Tries ``digits``, then
+    12, then the shortest repr (which always gives the float back).
+    """
+    value = float(value)
+    for d in dict.fromkeys((digits, 12)):
+        text = f"{value:.{d}g}"
+        if float(text) == value:
+            return text
+    return repr(value)
 
 
 def _real(name: str, value: object) -> float:
@@ -218,10 +235,7 @@ def make_medium(
             )
     medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
     if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
-        # Six digits where they give beta back, else twelve: 1000001 must not read "1e+06".
-        shown = f"{medium.beta:.6g}"
-        if float(shown) != medium.beta:
-            shown = f"{medium.beta:.12g}"
+        shown = shown_number(medium.beta, 6)  # 1000001 must not read "1e+06"
         raise ValueError(
             f"the drag number beta = n*v0**p/g = {shown} (n={n!r}, v0={v0!r}, "
             f"g={g!r}, p={p_:g}) exceeds {BETA_MAX:g}, the largest for which the accuracy "

@@ -427,3 +427,49 @@ def test_verify_requires_the_crate(members: dict[str, bytes], tmp_path: Path) ->
     assert verify_archive(path) == [
         f"{STUDY}/{CRATE_METADATA}: missing; the archive is not an RO-Crate"
     ]
+
+
+def test_every_link_names_an_entity_of_the_graph(crate: dict) -> None:
+    """JSON-LD compares ids as IRIs: ``model=linear`` is not ``model%3Dlinear``.  The run's
+    ``result`` had named the shards by bare path, so it linked to nothing (roc-validator's
+    process-run-crate-0.5_10.1, at RECOMMENDED)."""
+    graph = _graph(crate)
+
+    def links(value):
+        if isinstance(value, dict):
+            if set(value) == {"@id"}:
+                yield value["@id"]
+            else:
+                for inner in value.values():
+                    yield from links(inner)
+        elif isinstance(value, list):
+            for inner in value:
+                yield from links(inner)
+
+    local = [
+        (entity["@id"], key, target)
+        for entity in crate["@graph"]
+        for key, value in entity.items()
+        if key != "@id"
+        for target in links(value)
+        if "://" not in target and not target.startswith("http")
+    ]
+    assert local, "no links found"
+    dangling = [(source, key, target) for source, key, target in local if target not in graph]
+    assert dangling == []
+    action = next(e for e in crate["@graph"] if e.get("@type") == "CreateAction")
+    shards = [i for i in _ids(action["result"]) if "shard-" in i]
+    assert shards and all("%3D" in i for i in shards), shards
+
+
+def test_media_types_and_terms_are_defined(crate: dict) -> None:
+    files = {_unquote(e["@id"]): e for e in crate["@graph"] if "contentSize" in e}
+    assert files["maxima.html"]["encodingFormat"] == "text/html"
+    txt = [n for n in files if n.endswith(".txt")]
+    assert txt and all(files[n]["encodingFormat"] == "text/plain" for n in txt)
+    assert not [n for n, e in files.items() if e["encodingFormat"] == "application/octet-stream"]
+    # Types used beyond RO-Crate 1.1's context are defined in the crate's own context.
+    extra = next(c for c in crate["@context"] if isinstance(c, dict))
+    assert extra["Profile"] == "http://www.w3.org/ns/dx/prof/Profile"
+    profiles = [e for e in crate["@graph"] if "Profile" in e.get("@type", [])]
+    assert len(profiles) == 3

@@ -55,6 +55,8 @@ PROFILES = {
 }
 #: IRI of the checksum property (schema.org's, as RO-Crate 1.2's context maps ``sha256``).
 SHA256_TERM = "http://schema.org/sha256"
+#: IRI of the type of a profile entity (W3C's Profiles Vocabulary, as RO-Crate 1.2 maps it).
+PROFILE_TERM = "http://www.w3.org/ns/dx/prof/Profile"
 #: Folder of the archive that holds the workflow's source (root Snakefile and workflow/).
 SOURCE_DIR = "source"
 #: Licence of the study's data (results, figures, data card): SPDX identifier and name.
@@ -87,6 +89,8 @@ MEDIA_TYPES = {
     ".png": "image/png",
     ".pdf": "application/pdf",
     ".md": "text/markdown",
+    ".html": "text/html",
+    ".txt": "text/plain",
     ".rst": "text/x-rst",
     ".yaml": "application/yaml",
     ".yml": "application/yaml",
@@ -408,8 +412,10 @@ def crate_metadata(
         entities[name] = crate.add_file(dest_path=name, properties=props)
     if "config.yaml" in entities:
         config_param["workExample"] = {"@id": "config.yaml"}
+    # Link entities by their ids, which encode the path (``model=linear`` is
+    # ``model%3Dlinear``): a link by the bare path would name an entity that is not there.
     workflow["hasPart"] = [
-        {"@id": n}
+        {"@id": entities[n].id}
         for n in sorted(entities)
         if n.startswith(f"{SOURCE_DIR}/") and n != workflow_name
     ]
@@ -421,7 +427,7 @@ def crate_metadata(
         "instrument": {"@id": workflow.id},
         "object": [{"@id": "config.yaml"}] * ("config.yaml" in entities)
         + [{"@id": pv.id} for pv in values],
-        "result": [{"@id": n} for n in sorted(results_set)],
+        "result": [{"@id": entities[n].id} for n in sorted(results_set)],
         "actionStatus": {"@id": "http://schema.org/CompletedActionStatus"},
     }
     if epoch is not None:
@@ -429,8 +435,10 @@ def crate_metadata(
     action = crate.add(ContextEntity(crate, f"#run-{study}", properties=action_props))
     crate.root_dataset["mentions"] = [{"@id": action.id}]
 
-    # RO-Crate 1.1's context lacks schema.org's sha256 (1.2 added it): define it as 1.2 does.
+    # RO-Crate 1.1's context lacks schema.org's sha256 and the profile type (1.2 added both):
+    # define them as 1.2 does.
     crate.metadata.extra_terms["sha256"] = SHA256_TERM
+    crate.metadata.extra_terms["Profile"] = PROFILE_TERM
     document = crate.metadata.generate()
     return (json.dumps(document, indent=2, sort_keys=True, ensure_ascii=False) + "\n").encode()
 

@@ -470,3 +470,35 @@ def test_verify_checks_each_shards_rows_and_id(tmp_path: Path, small_run: Path) 
         and "is named shard 0001 but holds shard 0000" in line
         for line in problems
     ), problems
+
+
+def test_a_shard_whose_pages_cannot_be_read_is_neither_archived_nor_verified(
+    tmp_path: Path, small_run: Path
+) -> None:
+    """A damaged page header, the footer intact: the footer checks passed it, and an archive
+    of it verified OK, though pandas and pyarrow cannot read the shard."""
+    import pyarrow.parquet as pq
+
+    from arcmax.data.archive import _check_consistent, build_archive, verify_archive
+
+    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
+        members = {
+            m.name.split("/", 1)[1]: tar.extractfile(m).read()
+            for m in tar.getmembers()
+            if m.isfile() and not m.name.endswith("manifest.json")
+        }
+    sweep = "sweeps/model=linear/shard-0000.parquet"
+    damaged = bytearray(members[sweep])
+    damaged[8] ^= 0xFF  # inside the first page header, after the magic bytes
+    path = tmp_path / "shard.parquet"
+    path.write_bytes(bytes(damaged))
+    pq.read_metadata(path)  # the footer still reads
+    with pytest.raises(OSError):
+        pq.read_table(path)
+    bad = dict(members, **{sweep: bytes(damaged)})
+    config = yaml.safe_load(members["config.yaml"])
+    with pytest.raises(ValueError, match=r"shard-0000\.parquet: unreadable"):
+        _check_consistent(config, bad)
+    build_archive(tmp_path / "damaged.tar.gz", "small", bad)  # as a tamperer would, re-hashed
+    problems = verify_archive(tmp_path / "damaged.tar.gz")
+    assert any(line.startswith(f"small/{sweep}: unreadable") for line in problems), problems

@@ -304,7 +304,7 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
                 size = 0
                 kind = parts[1] if len(parts) == 2 and parts[1] in _METADATA else None
                 buffer: bytearray | None = bytearray() if kind else None
-                # Shard footers and the maxima columns, for the config check: a shard is
+                # Shards and the maxima, for the config check (each decoded): a shard is
                 # bounded by the shard size, so keeping one whole is bounded memory too.
                 wanted = consistency.wants("/".join(parts[1:]))
                 whole: bytearray | None = bytearray() if wanted else None
@@ -385,7 +385,11 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
             )
             flagged.add(name)
     problems += _check_crate(top, metadata.get(CRATE_METADATA), seen, flagged)
-    problems += [f"{top}/{line}" for line in consistency.problems()]
+    # A file the manifest already flags (altered) is not reported again for what follows
+    # from it (an altered shard is also unreadable).
+    problems += [
+        f"{top}/{line}" for line in consistency.problems() if line.split(": ", 1)[0] not in flagged
+    ]
     return problems
 
 
@@ -494,10 +498,11 @@ def _check_crate(
 
 
 def _consistency(config: Mapping[str, object] | None = None, version: str | None = None):
-    """A :class:`arcmax.data.consistency.StudyConsistency`: the data must agree with the config."""
+    """A :class:`arcmax.data.consistency.StudyConsistency`: the data must agree with the
+    config, and every shard must decode."""
     from arcmax.data.consistency import StudyConsistency
 
-    return StudyConsistency(config, version)
+    return StudyConsistency(config, version, read_data=True)
 
 
 def _check_consistent(config: Mapping[str, object], members: Mapping[str, object]) -> None:

@@ -21,12 +21,20 @@ class StudyConsistency:
     the config's, points that no shard or several hold, points of no grid point, maxima rows
     on another ``g``, a shard whose row count is not its points' (times the angles, for a
     sweep) or whose id is not its file name's.  Only file footers and five maxima columns are
-    read: bounded memory.
+    read: bounded memory.  With ``read_data`` (the archive build and ``verify``) every shard
+    is also decoded whole, one at a time, so that a shard whose pages cannot be read (its
+    footer intact) is reported rather than archived or passed.
     """
 
-    def __init__(self, config: Mapping[str, Any] | None = None, version: str | None = None):
+    def __init__(
+        self,
+        config: Mapping[str, Any] | None = None,
+        version: str | None = None,
+        read_data: bool = False,
+    ):
         self.config: Mapping[str, Any] | None = None
         self.version = version
+        self.read_data = read_data
         self.metas: dict[str, dict[str, str]] = {}
         self.maxima: dict[str, list[Any]] | None = None
         self.rows: dict[str, int] = {}
@@ -61,7 +69,9 @@ class StudyConsistency:
                     raise ValueError("not a mapping")
                 self.set_config(loaded)
             elif name == "maxima.parquet":
-                table = pq.read_table(data, columns=["model", "n", "v0", "p", "g"])
+                columns = ["model", "n", "v0", "p", "g"]
+                table = pq.read_table(data, columns=None if self.read_data else columns)
+                table = table.select(columns)
                 self.maxima = {c: table.column(c).to_pylist() for c in table.column_names}
             else:
                 footer = pq.read_metadata(data)  # the footer only: schema metadata and rows
@@ -71,6 +81,9 @@ class StudyConsistency:
                     if k.startswith(b"arcmax.")
                 }
                 self.rows[name] = footer.num_rows
+                if self.read_data:  # every page decoded (and dropped): readable, not just listed
+                    data = pa.BufferReader(source) if isinstance(source, bytes) else source
+                    pq.read_table(data, use_threads=False)
         except Exception as err:  # any unreadable file is a reported problem
             self.read_errors.append(f"{name}: unreadable ({type(err).__name__}: {err})")
 

@@ -71,10 +71,19 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
   per point, same shards.
 - `fits/fits.parquet`, `fits/fits.csv`: polynomial fits (degrees {degrees}) of arc length
   against angle in radians, one row per (grid point, degree).
-- `maxima.parquet`, `maxima.csv`: one row per grid point.
-- `figures/*.png`, `figures/*.pdf`: the paper's Figures 2-9 and theta* against beta.
+- `maxima.parquet`, `maxima.csv`: one row per grid point; `maxima.html`, the same table
+  with units, for the report.
+- `figures/*.png`, `figures/*.pdf`: the paper's Figures 2-9, theta* against beta (Fig. 10),
+  the theta*(p, log beta) map (Fig. 11, in a study with at least 3 exponents and 3 drag
+  numbers) and the arc-length optimum beside the range optimum (Fig. 12).
+- `findings/`: the Findings (`findings.md`, `findings.rst`), their tables (CSV) and figures
+  (PNG): weak-drag law, strong-drag asymptotics, range beside arc length, fit convergence,
+  the theta*(p, beta) formula.
 - `config.yaml`: the resolved config (defaults filled in, grid and angles expanded).
 - `software.json`, `uv.lock`: the software that made the results.
+- `source/`: the workflow that made them (root `Snakefile`, `workflow/`).
+- `ro-crate-metadata.json`: the RO-Crate (Workflow Run Crate 0.5) describing every file, the
+  workflow, the run and its parameters.
 - `manifest.json`: SHA-256 and size of every other file.  Check with `arcmax verify
   {name}.tar.gz`.
 

@@ -645,3 +645,34 @@ def test_many_exponents_feature_the_first_a_middle_and_the_last() -> None:
     assert warnings == []
     few = _study({"grid": {"model": ["power"], "n": [1.0], "v0": [1.0], "p": ps[:3]}})
     assert [pt.p for pt in few.media] == ps[:3]
+
+
+def test_an_archived_config_with_its_resolved_block_loads_and_is_checked() -> None:
+    """An archive's config.yaml (resolved_config) runs again as a config: its ``resolved``
+    block must be what the config resolves to, else the rerun is not the archived study."""
+    study = load_study(merge_onto_default({"study": "r"}), SCHEMA, SHEET_SCHEMA)
+    archived = yaml.safe_load(yaml.safe_dump(resolved_config(study), sort_keys=False))
+    again = load_study(copy.deepcopy(archived), SCHEMA, SHEET_SCHEMA)
+    assert again.points == study.points and again.angles_deg == study.angles_deg
+    assert "resolved" not in again.config
+
+    moved = copy.deepcopy(archived)
+    moved["resolved"]["points"][1]["beta"] = 2.0
+    with pytest.raises(ConfigError) as info:
+        load_study(moved, SCHEMA, SHEET_SCHEMA)
+    message = str(info.value)
+    assert message.startswith("resolved.points[1] = {model: 'linear', n: 1.0, v0: 1.0, p: 1.0, ")
+    assert "beta: 2.0}" in message and "would not be the archived study" in message
+
+    fewer = copy.deepcopy(archived)
+    fewer["resolved"]["angles_deg"].pop()
+    with pytest.raises(ConfigError, match=r"resolved.angles_deg lists 88 entries, but this "):
+        load_study(fewer, SCHEMA, SHEET_SCHEMA)
+    other = copy.deepcopy(archived)
+    other["g"] = 9.81  # the config changed, its resolved block not
+    with pytest.raises(ConfigError, match=r"^resolved.points\[1\] = "):
+        load_study(other, SCHEMA, SHEET_SCHEMA)
+    partial = copy.deepcopy(archived)
+    del partial["resolved"]["featured"]
+    with pytest.raises(ConfigError, match="resolved: must be a mapping of points, angles_deg"):
+        load_study(partial, SCHEMA, SHEET_SCHEMA)

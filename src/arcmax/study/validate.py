@@ -161,6 +161,9 @@ def load_study(
             warnings.warn(message, stacklevel=3)
 
     rules = _load_yaml(schema)
+    # An archive's config.yaml (resolved_config) also lists what it resolved to: that is
+    # checked against what this code resolves the config to, below, not against the schema.
+    given_resolved = config.pop("resolved", None)
     _coerce_numbers(config, rules)  # first: "1e999" is read as inf
     _check_finite(config, [])
     _schema_validate(config, schema)
@@ -218,7 +221,45 @@ def load_study(
     )
     _check_shard_count(study)
     check_path_lengths(study, base_dir)
+    if given_resolved is not None:
+        _check_resolved(study, given_resolved)
     return study
+
+
+def _check_resolved(study: Study, given: Any) -> None:
+    """Refuse a config whose ``resolved`` block is not what it resolves to here.
+
+    The ``config.yaml`` of an archive holds the config as run and, under ``resolved``, the
+    points (with their betas), angles, featured points and shard size that it resolved to.
+    Run again as a ``--configfile`` (from the archive's ``source/``), it must resolve to the
+    same, or the rerun would not be the archived study; the first difference is named.
+    """
+    from arcmax.study.summary import resolved_config
+
+    want = resolved_config(study)["resolved"]
+    if not isinstance(given, dict) or set(given) != set(want):
+        raise ConfigError(
+            f"resolved: must be a mapping of {', '.join(want)} (as an archive's config.yaml "
+            "writes it), or left out"
+        )
+    for key, value in want.items():
+        mine = given[key]
+        if mine == value:
+            continue
+        where = f"resolved.{key}"
+        if isinstance(value, list) and isinstance(mine, list):
+            pairs = enumerate(zip(mine, value, strict=False))
+            i = next((i for i, (a, b) in pairs if a != b), None)
+            if i is None:
+                raise ConfigError(
+                    f"{where} lists {len(mine)} entries, but this config resolves to "
+                    f"{len(value)}; the rerun would not be the archived study"
+                )
+            where, mine, value = f"{where}[{i}]", mine[i], value[i]
+        raise ConfigError(
+            f"{where} = {_show(mine)}, but this config resolves to {_show(value)}; the rerun "
+            "would not be the archived study (leave out resolved to run the config as it is)"
+        )
 
 
 def _check_shard_count(study: Study) -> None:

@@ -55,7 +55,10 @@ def test_session_archive_verifies_and_holds_everything(small_archive: Path) -> N
         "manifest.json",
         "config.yaml",
         "software.json",
-        "uv.lock",
+        "source/uv.lock",
+        "source/pyproject.toml",
+        "source/config/config.yaml",
+        "source/src/arcmax/engine.py",
         "maxima.parquet",
         "maxima.csv",
         "fits/fits.parquet",
@@ -80,7 +83,7 @@ def test_session_archive_verifies_and_holds_everything(small_archive: Path) -> N
         "--touch",
     ):
         assert words in card
-    assert members["small/uv.lock"] == (Path(__file__).parents[1] / "uv.lock").read_bytes()
+    assert members["small/source/uv.lock"] == (Path(__file__).parents[1] / "uv.lock").read_bytes()
     versions = json.loads(members["small/software.json"])
     assert {"arcmax", "numpy", "snakemake", "python"} <= set(versions)
 

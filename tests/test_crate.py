@@ -28,7 +28,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from arcmax.data.archive import archive_bytes, build_study_archive, verify_archive
+from arcmax.data.archive import archive_bytes, build_study_archive, source_files, verify_archive
 from arcmax.data.crate import (
     CRATE_METADATA,
     DATA_LICENSE,
@@ -70,7 +70,7 @@ def _graph(crate: dict) -> dict[str, dict]:
 
 
 #: Archive members that are not results of the run (the rest are: results/<study>/...).
-NOT_RESULTS = {"config.yaml", "software.json", "uv.lock", "README.md", "manifest.json"}
+NOT_RESULTS = {"config.yaml", "software.json", "README.md", "manifest.json"}
 
 
 def _results(members) -> set[str]:
@@ -337,16 +337,12 @@ def test_times_come_from_source_date_epoch(
     # manifest) change, and the crate carries the time.
     epoch = 1_700_000_000
     files = [str(small_results / n) for n in sorted(_results(members))]
-    sources = [
-        str(REPO / "Snakefile"),
-        *sorted(str(REPO / n[7:]) for n in members if n.startswith("source/workflow/")),
-    ]
+    sources = [str(path) for path in source_files(REPO)]
     out = build_study_archive(
         tmp_path / "dated.tar.gz",
         root=small_results,
         files=files,
         config=yaml.safe_load(members["config.yaml"]),
-        lockfile=REPO / "uv.lock",
         sources=sources,
         source_root=REPO,
         environ={"SOURCE_DATE_EPOCH": str(epoch)},

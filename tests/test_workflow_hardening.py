@@ -502,3 +502,35 @@ def test_a_shard_whose_pages_cannot_be_read_is_neither_archived_nor_verified(
     build_archive(tmp_path / "damaged.tar.gz", "small", bad)  # as a tamperer would, re-hashed
     problems = verify_archive(tmp_path / "damaged.tar.gz")
     assert any(line.startswith(f"small/{sweep}: unreadable") for line in problems), problems
+
+
+def test_the_archive_runs_again_from_its_own_source_to_the_same_bytes(
+    tmp_path: Path, small_run: Path
+) -> None:
+    """The crate's workflow is complete: unpacked anywhere, `snakemake --configfile
+    ../config.yaml` in its source/ reruns the study (the archived config.yaml, with the
+    resolved block it is checked against) and makes every result file byte for byte."""
+    import hashlib
+    import json
+
+    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
+        tar.extractall(tmp_path, filter="data")
+    crate = tmp_path / "small"
+    source = crate / "source"
+    for name in ("Snakefile", "uv.lock", "pyproject.toml", "config/config.yaml"):
+        assert (source / name).is_file(), name
+    assert (source / "src" / "arcmax" / "engine.py").read_bytes() == (
+        REPO / "src" / "arcmax" / "engine.py"
+    ).read_bytes()
+    done = run_snakemake(source, "--cores", "2", configfile="../config.yaml", timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    manifest = json.loads((crate / "manifest.json").read_text())["files"]
+    rerun = source / "results" / "small"
+    made = sorted(p.relative_to(rerun).as_posix() for p in rerun.rglob("*") if p.is_file())
+    assert made and set(made) <= set(manifest)
+    for name in made:
+        digest = hashlib.sha256((rerun / name).read_bytes()).hexdigest()
+        assert digest == manifest[name]["sha256"], name
+    # and every result of the archive was made again
+    results = {n for n in manifest if "/" in n and not n.startswith("source/")}
+    assert results <= set(made), sorted(results - set(made))

@@ -18,8 +18,18 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = Path(__file__).resolve().parent / "configs"
-#: Files and folders of the repository a workflow run needs.
-PROJECT_FILES = ("Snakefile", "workflow", "config", "profiles", "uv.lock")
+#: Files and folders of the repository a workflow run needs (and its archive holds, so that
+#: the archived study can be run again: the package's source, its project file and lock).
+PROJECT_FILES = (
+    "Snakefile",
+    "workflow",
+    "config",
+    "profiles",
+    "uv.lock",
+    "pyproject.toml",
+    "README.md",
+    "src",
+)
 
 
 def run_fresh_python(code: str) -> str:

@@ -1,5 +1,6 @@
 import os
-from pathlib import Path
+
+from arcmax.data.archive import source_files
 
 
 rule archive:
@@ -7,27 +8,15 @@ rule archive:
         f"{RESULTS}.tar.gz",
 
 
-# The workflow's own files, archived under source/: the root Snakefile first, then workflow/.
-# Relative to the working directory, so that a moved or copied project records the same inputs.
-WORKFLOW_SOURCES = [
-    os.path.relpath(path)
-    for path in [
-        Path(workflow.basedir, "Snakefile"),
-        *sorted(
-            path
-            for path in Path(workflow.basedir, "workflow").rglob("*")
-            if path.is_file()
-            and "__pycache__" not in path.parts
-            and path.suffix != ".pyc"
-        ),
-    ]
-]
+# What it takes to run the study again, archived under source/ (arcmax.data.archive.
+# source_files): relative to the working directory, so that a moved or copied project records
+# the same inputs.
+WORKFLOW_SOURCES = [os.path.relpath(path) for path in source_files(workflow.basedir)]
 
 
 rule build_archive:
     input:
         unpack(get_archive_inputs),
-        lock="uv.lock",
         sources=WORKFLOW_SOURCES,
     output:
         "results/{study}.tar.gz",

@@ -11,12 +11,12 @@ def main(smk) -> None:
 
     from arcmax.data.archive import build_study_archive
 
-    # Every named input but the lock file and the workflow's source is a result file
+    # Every named input but the workflow's source is a result file
     # (get_archive_inputs in common.smk: sweeps, optima, fits, maxima, figures, ...).
     files = [
         path
         for key, paths in smk.input.items()
-        if key not in ("lock", "sources")
+        if key != "sources"
         for path in ([paths] if isinstance(paths, str) else paths)
     ]
     build_study_archive(
@@ -24,7 +24,6 @@ def main(smk) -> None:
         root=smk.params.root,
         files=files,
         config=smk.params.config,
-        lockfile=smk.input.lock,
         sources=list(smk.input.sources),
         source_root=os.path.dirname(smk.input.sources[0]),  # the root Snakefile's folder
     )

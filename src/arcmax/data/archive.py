@@ -545,12 +545,36 @@ def software_versions() -> dict[str, str]:
     return out
 
 
+#: What it takes to run a study again, besides the root Snakefile: these folders of the
+#: project (every file, without bytecode and caches) and these files.
+SOURCE_FOLDERS = ("workflow", "config", "profiles", "src/arcmax")
+SOURCE_FILES = ("pyproject.toml", "uv.lock", "README.md")
+
+
+def source_files(base: str | os.PathLike[str]) -> list[Path]:
+    """The project's files that an archive holds under ``source/``, so that
+    ``cd <study>/source && uv run snakemake --cores 2 --configfile ../config.yaml`` runs the
+    archived study again: the root ``Snakefile`` first, then :data:`SOURCE_FOLDERS` (sorted)
+    and :data:`SOURCE_FILES` (``README.md`` is the package's readme, which its build needs).
+    Those the project does not have are left out.
+    """
+    base = Path(base)
+    skip = {"__pycache__", ".pytest_cache", ".ruff_cache"}
+    files = [
+        path
+        for folder in SOURCE_FOLDERS
+        for path in sorted(Path(base, folder).rglob("*"))
+        if path.is_file() and not skip & set(path.parts) and path.suffix != ".pyc"
+    ]
+    extra = [Path(base, name) for name in SOURCE_FILES]
+    return [Path(base, "Snakefile"), *files, *(path for path in extra if path.is_file())]
+
+
 def build_study_archive(
     output: str | os.PathLike[str],
     root: str | os.PathLike[str],
     files: list[str],
     config: Mapping[str, object],
-    lockfile: str | os.PathLike[str],
     sources: list[str] | None = None,
     source_root: str | os.PathLike[str] = ".",
     environ: Mapping[str, str] | None = None,
@@ -568,11 +592,10 @@ def build_study_archive(
         Result files under ``root``.
     config : mapping
         The resolved config (:func:`arcmax.study.resolved_config`).
-    lockfile : path
-        ``uv.lock``.
     sources : list of path, optional
-        The workflow's source files (the root ``Snakefile`` and ``workflow/...``), stored under
-        ``source/`` by their path relative to ``source_root``.
+        What it takes to run the study again (the root ``Snakefile``, ``workflow/``,
+        ``config/``, ``profiles/``, ``src/arcmax/``, ``pyproject.toml``, ``uv.lock``), stored
+        under ``source/`` by their path relative to ``source_root``.
     source_root : path
         The folder of the root ``Snakefile``.
     environ : mapping, optional
@@ -599,7 +622,6 @@ def build_study_archive(
     software = software_versions()
     members["config.yaml"] = yaml.safe_dump(dict(config), sort_keys=False).encode()
     members["software.json"] = (json.dumps(software, indent=2, sort_keys=True) + "\n").encode()
-    members["uv.lock"] = Path(lockfile).read_bytes()
     members["README.md"] = data_card(config, software).encode()
     for path in sorted(sources or []):
         rel = Path(path).resolve().relative_to(Path(source_root).resolve()).as_posix()

@@ -264,19 +264,15 @@ def crate_metadata(
     for name, version in sorted(software.items()):
         if name in ("python", "platform"):
             continue
-        apps.append(
-            crate.add(
-                ContextEntity(
-                    crate,
-                    f"https://pypi.org/project/{name}/{version}/",
-                    properties={
-                        "@type": "SoftwareApplication",
-                        "name": name,
-                        "softwareVersion": version,
-                    },
-                )
+        props = {"@type": "SoftwareApplication", "name": name, "softwareVersion": version}
+        if name == "arcmax":  # not on PyPI: its source is in the crate
+            ident = "#software-arcmax"
+            props["description"] = (
+                f"the package that computed the results; its source is {SOURCE_DIR}/src/arcmax/"
             )
-        )
+        else:
+            ident = f"https://pypi.org/project/{name}/{version}/"
+        apps.append(crate.add(ContextEntity(crate, ident, properties=props)))
     python = crate.add(
         ContextEntity(
             crate,
@@ -372,7 +368,9 @@ def crate_metadata(
         properties={
             "name": "arcmax pipeline",
             "description": "The Snakemake workflow of arcmax (root Snakefile; rules in "
-            f"{SOURCE_DIR}/workflow/).",
+            f"{SOURCE_DIR}/workflow/), with what it takes to run the study again: configs, "
+            f"profile, the arcmax package and its lock file (cd {SOURCE_DIR} && uv run "
+            "snakemake --cores 2 --configfile ../config.yaml).",
             "version": __version__,
             "license": {"@id": code_license.id},
             "input": [{"@id": p.id} for p in inputs],

@@ -80,8 +80,13 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
   (PNG): weak-drag law, strong-drag asymptotics, range beside arc length, fit convergence,
   the theta*(p, beta) formula.
 - `config.yaml`: the resolved config (defaults filled in, grid and angles expanded).
-- `software.json`, `uv.lock`: the software that made the results.
-- `source/`: the workflow that made them (root `Snakefile`, `workflow/`).
+- `software.json`: the versions of the software that made the results.
+- `source/`: what made them, complete: the workflow (root `Snakefile`, `workflow/`), its
+  configs and profile, the arcmax package (`src/arcmax/`, `pyproject.toml`) and `uv.lock`,
+  which pins every package.  `cd source && uv run snakemake --cores 2 --configfile
+  ../config.yaml` runs the study again into `source/results/`, to the same bytes (the
+  resolved points and angles in `config.yaml` are checked against what the config resolves
+  to).
 - `ro-crate-metadata.json`: the RO-Crate (Workflow Run Crate 0.5) describing every file, the
   workflow, the run and its parameters.
 - `manifest.json`: SHA-256 and size of every other file.  Check with `arcmax verify

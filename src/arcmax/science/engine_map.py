@@ -134,12 +134,15 @@ def compute(ps, betas, progress=None):
     return {k: np.array(v) for k, v in rows.items()}
 
 
-def refine_near_saturation(tables, p_split: float = 1.5, window: float = 0.6, progress=None):
-    """Extra optima where theta* climbs to 90 degrees: beta midpoints near the saturation line.
+def refine_near_saturation(
+    tables, p_split: float = 1.5, window: float = 0.6, progress=None, offset: float = 0.025
+):
+    """Extra optima where theta* climbs to 90 degrees: betas between the map's, near the
+    saturation line.
 
-    For each ``p < p_split`` of the given map tables, the log-beta midpoints of the map grid
-    (step 0.05) within ``window`` decades below the saturation line of
-    :mod:`arcmax.science.approx` (and 0.05 above it).
+    For each ``p < p_split`` of the given map tables, the log-beta values ``offset`` above the
+    map grid's (step 0.05; 0.025: the midpoints) within ``window`` decades below the
+    saturation line of :mod:`arcmax.science.approx` (and 0.05 above it).
     """
     import pandas as pd
 
@@ -151,7 +154,7 @@ def refine_near_saturation(tables, p_split: float = 1.5, window: float = 0.6, pr
         t["p"].to_numpy(), t["beta"].to_numpy(), t["theta_max_deg"].to_numpy()
     )
     rows = {k: [] for k in ("p", "beta", "theta_max_deg", "theta_max_uncertainty_deg", "ok")}
-    mids = np.arange(-3 + 0.025, 3, 0.05)
+    mids = np.arange(-3 + offset, 3, 0.05)
     for q, line in zip(ps, lines, strict=True):
         for lb in mids[(mids > line - window) & (mids < line + 0.05)]:
             th, u, ok = theta_max(float(q), float(10**lb))
@@ -162,12 +165,28 @@ def refine_near_saturation(tables, p_split: float = 1.5, window: float = 0.6, pr
     return {k: np.array(v) for k, v in rows.items()}
 
 
+#: ``log10 beta`` offsets from the map's lower edge (1e-3) of the ``--edge`` map: the map's
+#: betas are evenly spaced in ``log10 beta`` (0.05 apart), and a series of high degree fitted
+#: to evenly spaced points swings between them at the edge of its domain (0.13 deg at
+#: beta = 1.03e-3, where theta* changes by 1e-4 deg); points clustered there hold it.
+EDGE_OFFSETS = (0.003, 0.00625, 0.0125, 0.01875, 0.025, 0.0375)
+
+
+def offset_ps() -> np.ndarray:
+    """The ``--offset-p`` exponents: p = 0.25 + (2k+1)/24, k < 15 (halfway between the map's)."""
+    return np.round(0.25 + (2 * np.arange(15) + 1) / 24, 12)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """The CLI: the map grid, an offset set of p values, or the refinement of given maps.
+    """The CLI: the map grid, an offset set of p values, the weak-drag edge, or the
+    refinement of given maps.
 
     The shipped approximation was fitted on ``map.parquet`` (default grid),
-    ``extra.parquet`` (``--offset-p``: p = 0.25 + (2k+1)/24, k < 15, on the same betas) and
-    ``dense.parquet`` (``--refine map.parquet extra.parquet``).
+    ``extra.parquet`` (``--offset-p``: p = 0.25 + (2k+1)/24, k < 15, on the same betas),
+    ``dense.parquet`` (``--refine map.parquet extra.parquet``), ``dense2.parquet`` (the same
+    with ``--refine-offset 0.0125``: a quarter step, where the climb of small p is steepest)
+    and ``edge.parquet`` (``--edge``: the p values of both at the betas of
+    :data:`EDGE_OFFSETS`).
     """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
@@ -175,6 +194,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--beta-num", type=int, default=121)
     ap.add_argument("--offset-p", action="store_true", help="p halfway between grid values < 1.5")
     ap.add_argument("--refine", nargs="+", metavar="MAP", help="refine these maps near 90 deg")
+    ap.add_argument("--edge", action="store_true", help="betas just above 1e-3, all p values")
+    ap.add_argument(
+        "--refine-offset",
+        type=float,
+        default=0.025,
+        help="with --refine: log10 beta above the map's grid values (default 0.025, halfway)",
+    )
     args = ap.parse_args(argv)
     import pandas as pd
 
@@ -183,10 +209,15 @@ def main(argv: list[str] | None = None) -> int:
 
     ps, betas = map_grid(args.p_num, args.beta_num)
     if args.refine:
-        table = refine_near_saturation([pd.read_parquet(m) for m in args.refine], progress=log)
+        table = refine_near_saturation(
+            [pd.read_parquet(m) for m in args.refine], progress=log, offset=args.refine_offset
+        )
     else:
         if args.offset_p:
-            ps = np.round(0.25 + (2 * np.arange(15) + 1) / 24, 12)
+            ps = offset_ps()
+        elif args.edge:
+            ps = np.unique(np.concatenate([ps, offset_ps()]))
+            betas = 10 ** (np.log10(betas[0]) + np.array(EDGE_OFFSETS))
         table = compute(ps, betas, progress=log)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     pd.DataFrame(table).to_parquet(args.out, index=False)

@@ -46,6 +46,30 @@ def test_steep_corner_against_engine():
     assert np.abs(arcmax.approx_theta_max(p, beta) - exact).max() <= 0.1
 
 
+@pytest.mark.parametrize(
+    ("where", "ps", "log_betas"),
+    [
+        # The climb of small p at its knee, within hundredths of the vertical.
+        ("small-p knee", [0.25, 0.26, 0.27, 0.28, 0.3], np.linspace(0.0, 0.25, 26)),
+        # Just below the split at p = 1.5, which the low piece had extrapolated to.
+        ("below the split", [1.46, 1.48, 1.49, 1.495, 1.4999], np.linspace(2.0, 3.0, 26)),
+        # The weak-drag edge, between the map's betas 1e-3 and 1.12e-3.
+        ("weak-drag edge", [0.29, 0.41, 0.52, 0.63, 0.7, 1.2, 1.4999], np.linspace(-3, -2.9, 21)),
+    ],
+)
+def test_bound_holds_where_the_formula_was_off(where, ps, log_betas):
+    """An independent review found the shipped formula 0.39-0.46 deg off in the first two
+    places and 0.13-0.26 deg in the third, between the fitted map's points; every engine
+    optimum of a dense scan there must be within the 0.1 deg target."""
+    from arcmax.science.engine_map import optima_pairs
+
+    p, lb = (a.ravel() for a in np.meshgrid(ps, log_betas, indexing="ij"))
+    exact = optima_pairs(p, 10.0**lb)["theta_max_deg"]
+    err = np.abs(arcmax.approx_theta_max(p, 10.0**lb) - exact)
+    k = int(np.argmax(err))
+    assert err[k] <= 0.1, (where, p[k], 10 ** lb[k], err[k])
+
+
 def test_scalar_and_vacuum_limit():
     # At beta = 1e-3 the optimum is within 0.02 deg of the vacuum value for every p.
     value = arcmax.approx_theta_max(1.0, 1e-3)

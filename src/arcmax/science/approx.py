@@ -3,17 +3,21 @@ r"""A closed-form approximation of the optimum, ``theta*(p, beta)``.
 Two pieces, each a tensor Chebyshev series (a numerically stable basis), split at
 ``p = 1.5`` (:data:`P_SPLIT`):
 
-- ``p < 1.5``: :math:`\theta^* \approx \sum a_{ij} T_i(x) T_j(y')` for
+- ``p < 1.5``: :math:`\theta^* \approx 90 - \exp \sum a_{ij} T_i(x) T_j(y')` for
   ``log10 beta <= L(p)`` and 90 degrees beyond, where ``L(p) = sum_k c_k T_k(x)`` is the
   saturation line, the ``log10 beta`` beyond which ``theta*`` is within
   :data:`SATURATION_DEG` of the vertical (``beta`` about 1.4 at ``p = 0.25``, several
   hundred at ``p = 1.5``), and ``y' = 2 (log10 beta + 3) / (L(p) + 3) - 1``.  Rescaling
   ``beta`` to that line puts the sharp, super-exponential arrival at 90 degrees of small
   ``p`` on the boundary of the fitted domain instead of inside it, where no polynomial
-  could follow it.
+  could follow it; and the series gives ``ln(90 - theta*)``, whose fall is smooth where
+  ``theta*`` has a knee (a series in ``theta*`` was off by 0.17 deg there, and 0.4 deg near
+  the split).  It is fitted weighted by ``90 - theta* +`` :data:`WEIGHT_FLOOR_DEG`, so that
+  its error is measured in degrees of ``theta*``.
 - ``p >= 1.5``: :math:`\theta^* \approx \sum b_{ij} T_i(x) T_j(\log_{10}\beta / 3)`.
 
-``x`` maps each piece's ``p`` interval linearly to [-1, 1].
+``x`` maps each piece's ``p`` interval linearly to [-1, 1]; each piece is fitted on its
+closed interval (the map's points at ``p = 1.5`` in both).
 
 The coefficients ``a_ij`` are shipped in ``approx_coefficients.json`` beside this module and
 are produced by :func:`fit` from a map of engine optima (``python -m arcmax.science.approx
@@ -44,11 +48,14 @@ P_SPLIT = 1.5
 DEGREES_LOW = (12, 40)
 DEGREES_HIGH = (12, 34)
 L_DEGREE = 10
-#: Weights of the smoothing penalty of the two least-squares fits (:func:`_lstsq`), deg^2:
-#: light below P_SPLIT, where theta* climbs steeply to 90, stronger above, where the map
-#: is smooth and the penalty stops the series from ringing at the map's edges.
-RIDGE_LOW = 1e-8
+#: Weights of the smoothing penalty of the two least-squares fits (:func:`_lstsq`): light
+#: below P_SPLIT, where theta* climbs steeply to 90 (in the weighted ln(90 - theta*) units
+#: of that fit), stronger above, where the map is smooth and the penalty stops the series
+#: from ringing at the map's edges (deg^2).
+RIDGE_LOW = 1e-5
 RIDGE_HIGH = 1e-4
+#: The low piece fits ``ln(90 - theta*)``, weighted by ``90 - theta* + WEIGHT_FLOOR_DEG``.
+WEIGHT_FLOOR_DEG = 0.05
 P_LIMITS = (0.25, 4.0)
 BETA_LIMITS = (1e-3, 1e3)
 COEFFICIENTS_FILE = Path(__file__).with_name("approx_coefficients.json")
@@ -96,8 +103,8 @@ def _evaluate(model: dict, p, beta):
     low = p < P_SPLIT
     if low.any():
         lb, big_l, y = _low_variables(model["c_l"], p[low], beta[low])
-        s = C.chebval2d(_x(p[low], P_LIMITS[0], P_SPLIT), np.minimum(y, 1.0), model["low"])
-        out[low] = np.where(lb > big_l, 90.0, s)
+        w = C.chebval2d(_x(p[low], P_LIMITS[0], P_SPLIT), np.minimum(y, 1.0), model["low"])
+        out[low] = np.where(lb > big_l, 90.0, 90.0 - np.exp(w))
     if (~low).any():
         x = _x(p[~low], P_SPLIT, P_LIMITS[1])
         out[~low] = C.chebval2d(x, np.log10(beta[~low]) / 3.0, model["high"])
@@ -134,7 +141,7 @@ def approx_theta_max(p, beta):
 
 def _saturation_line(p, beta, theta):
     """Per p below P_SPLIT: log10 of the beta where 90 - theta* falls to SATURATION_DEG."""
-    ps, lines = np.unique(p[p < P_SPLIT]), []
+    ps, lines = np.unique(p[p <= P_SPLIT]), []
     for q in ps:
         s = p == q
         order = np.argsort(beta[s])
@@ -145,12 +152,14 @@ def _saturation_line(p, beta, theta):
     return ps, np.array(lines)
 
 
-def _lstsq(v, target, degrees, ridge):
+def _lstsq(v, target, degrees, ridge, weights=None):
     """Least squares with a small smoothing penalty ``ridge (i^2 + j^2)^2 a_ij^2``.
 
     The penalty (on the Chebyshev coefficients, growing with their degree) keeps the series
     from oscillating where the map is sparse (its corners, between refined patches).
     """
+    if weights is not None:
+        v, target = v * weights[:, None], target * weights
     i, j = np.meshgrid(np.arange(degrees[0] + 1), np.arange(degrees[1] + 1), indexing="ij")
     pen = np.sqrt(ridge) * (i.ravel() ** 2 + j.ravel() ** 2).astype(float)
     a = np.vstack([v, np.diag(pen)])
@@ -162,15 +171,20 @@ def _fit(p, beta, theta):
     """Least squares (numpy.linalg.lstsq on Chebyshev Vandermonde matrices): the model."""
     ps, lines = _saturation_line(p, beta, theta)
     c_l = C.chebfit(_x(ps, P_LIMITS[0], P_SPLIT), lines, L_DEGREE)
-    low = p < P_SPLIT
+    # Each piece is fitted on its closed p interval: the points at P_SPLIT itself belong to
+    # both, so that neither piece extrapolates toward the split (the low piece had been
+    # fitted up to the map's last p below it, and was off by up to 0.46 deg near p = 1.49).
+    low = p <= P_SPLIT
     lb, big_l, y = _low_variables(c_l, p[low], beta[low])
     keep = lb <= big_l
     v = C.chebvander2d(_x(p[low][keep], P_LIMITS[0], P_SPLIT), y[keep], list(DEGREES_LOW))
-    a_low = _lstsq(v, theta[low][keep], DEGREES_LOW, RIDGE_LOW)
+    delta = 90.0 - theta[low][keep]
+    a_low = _lstsq(v, np.log(delta), DEGREES_LOW, RIDGE_LOW, weights=delta + WEIGHT_FLOOR_DEG)
+    high = p >= P_SPLIT
     v = C.chebvander2d(
-        _x(p[~low], P_SPLIT, P_LIMITS[1]), np.log10(beta[~low]) / 3.0, list(DEGREES_HIGH)
+        _x(p[high], P_SPLIT, P_LIMITS[1]), np.log10(beta[high]) / 3.0, list(DEGREES_HIGH)
     )
-    a_high = _lstsq(v, theta[~low], DEGREES_HIGH, RIDGE_HIGH)
+    a_high = _lstsq(v, theta[high], DEGREES_HIGH, RIDGE_HIGH)
     return {
         "low": a_low.reshape(DEGREES_LOW[0] + 1, DEGREES_LOW[1] + 1),
         "high": a_high.reshape(DEGREES_HIGH[0] + 1, DEGREES_HIGH[1] + 1),
@@ -203,7 +217,8 @@ def fit_map(table) -> dict:
     k, kh = int(np.argmax(err_map)), int(np.argmax(err_held))
     return {
         "form": (
-            "p < 1.5: theta* = chebval2d(x, y', a_low) for log10(beta) <= L(p), else 90;"
+            "p < 1.5: theta* = 90 - exp(chebval2d(x, y', a_low)) for log10(beta) <= L(p),"
+            " else 90;"
             " p >= 1.5: theta* = chebval2d(x, log10(beta)/3, a_high)"
         ),
         "x": "p mapped linearly from [0.25, 1.5] (low) or [1.5, 4] (high) to [-1, 1]",

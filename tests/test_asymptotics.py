@@ -65,7 +65,8 @@ def test_limit_below_vertical_predicts_engine():
 
 def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
     # Findings' asymptotics.png: p < 2 as 90 - theta* on log axes with the near-vertical law,
-    # p >= 2 as theta* itself with the fitted law (and, for p > 2, its limit dashed).
+    # p >= 2 as theta* itself with the fitted law (and, for p > 2, its limit dashed: that of
+    # the fit with the theory's exponent).
     import matplotlib.pyplot as plt
 
     from arcmax.science import findings
@@ -87,7 +88,15 @@ def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
         elif p == 2:
             laws.append({"p": p, "k": 0.25, "b": -0.6})
         else:
-            laws.append({"p": p, "theta_inf_deg": 60.0 + p, "A": 9.0, "gamma": 1 - 2 / p})
+            laws.append(
+                {
+                    "p": p,
+                    "theta_inf_deg": 60.0 + p,
+                    "A": 9.0,
+                    "gamma": 1 - 2 / p,
+                    "theta_inf_fixed_deg": 60.5 + p,
+                }
+            )
     findings._asymptotics_figure(data, laws, None, plt)
     (fig,) = saved
     low, high = fig.axes
@@ -109,7 +118,7 @@ def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
     limits = sorted(
         line.get_ydata()[0] for line in high.get_lines() if line.get_linestyle() == "--"
     )
-    assert limits == [63.0, 64.0]
+    assert limits == [63.5, 64.5]  # the limit: the fit with the theory's exponent
 
 
 @pytest.mark.parametrize(
@@ -159,3 +168,22 @@ def test_least_squares_refuses_to_stop_short():
         asy._curve_fit(
             asy._to_limit, x, asy._to_limit(x, 70.0, 9.0, 0.4), (90.0, 1.0, 1.0), max_steps=2
         )
+
+
+@pytest.mark.parametrize(("p", "bracket"), [(3.0, (70.3, 70.6)), (4.0, (65.7, 65.8))])
+def test_limit_below_vertical_against_an_independent_reference(p, bracket):
+    """The limit theta_inf(p > 2) of the Findings (fitted on the engine's betas 10 to 1e6)
+    covers the limit of an independent solver's optima at beta = 1e10, 1e12, 1e14
+    (Aitken).  The fit with gamma free had put p = 3 at 70.450 +- 0.040, 0.042 below it."""
+    from variational_reference import aitken, theta_max_deg
+
+    from arcmax.science import findings
+
+    d = asy.law_data(p, findings._BETAS_SLOW)
+    law = asy.strong_drag_law(p, d["beta"], d["theta_deg"])
+    reference = aitken(np.array([theta_max_deg(p, b, *bracket) for b in (1e10, 1e12, 1e14)]))
+    limit, err = law["theta_inf_fixed_deg"], law["theta_inf_fixed_deg_err"]
+    assert abs(limit - reference) <= err, (limit, err, reference)
+    assert err < 0.05  # and says something: 0.034 deg at p = 3, 0.0085 at p = 4
+    # Within the fitted betas the reference agrees with the engine (1e-8 deg).
+    assert abs(theta_max_deg(p, 1e6, *bracket) - d["theta_deg"][-1]) < 1e-7

@@ -310,9 +310,21 @@ FINDINGS: dict[str, Column] = _table(
         "-",
         "largest beta at which the engine still resolves 90 - theta*",
     ),
-    Column("k", "double", "-", "exponent k of delta* = e^b beta^-k (p = 2)"),
+    Column(
+        "k",
+        "double",
+        "-",
+        "exponent k of delta* = e^b beta^-k (p = 2), over the fitted betas (the local slope "
+        "still rises at their end)",
+    ),
     Column("k_err", "double", "-", "uncertainty of k"),
-    Column("theta_inf_deg", "double", "degrees", "limit of theta* as beta -> infinity (p > 2)"),
+    Column(
+        "theta_inf_deg",
+        "double",
+        "degrees",
+        "theta_inf of the law theta_inf - A beta^-gamma fitted with gamma free (p > 2): the "
+        "law over the fitted betas; the limit is theta_inf_fixed_deg",
+    ),
     Column("theta_inf_deg_err", "double", "degrees", "uncertainty of theta_inf_deg"),
     Column("A", "double", "degrees", "amplitude A of theta* = theta_inf - A beta^-gamma"),
     Column("A_err", "double", "degrees", "uncertainty of A"),
@@ -320,9 +332,16 @@ FINDINGS: dict[str, Column] = _table(
         "theta_inf_fixed_deg",
         "double",
         "degrees",
-        "theta_inf with gamma fixed at its theoretical value",
+        "the limit of theta* as beta -> infinity (p > 2): theta_inf - A x - B x^2 fitted "
+        "with x = beta^-(1 - 2/p), the theory's exponent",
     ),
-    Column("theta_inf_fixed_deg_err", "double", "degrees", "uncertainty of theta_inf_fixed_deg"),
+    Column(
+        "theta_inf_fixed_deg_err",
+        "double",
+        "degrees",
+        "uncertainty of theta_inf_fixed_deg: its fit's, or its distance from theta_inf_deg, "
+        "the larger",
+    ),
     Column("case", "string", "-", "model and drag number of the fit-convergence case"),
     Column("basis", "string", "-", "polynomial basis of the fit"),
     Column("degree", "int64", "-", "polynomial degree"),

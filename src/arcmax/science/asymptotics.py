@@ -248,11 +248,12 @@ def strong_drag_law(p: float, betas: np.ndarray, theta_deg: np.ndarray, exponent
         fixed, ferr = _fit_with_error(
             lambda xx, t, a, b: t - a * xx - b * xx**2, x, theta_deg, [popt[0], popt[1], 0.0]
         )
-        out["theta_inf_fixed_deg"], out["theta_inf_fixed_deg_err"] = (
-            float(fixed[0]),
-            float(ferr[0]),
-        )
-        # The limit's uncertainty covers both fits.
+        # The limit is this fit's: the exponent is the theory's, where the free fit trades
+        # it against theta_inf over betas that end at 1e6, 0.07 deg short of the limit at
+        # p = 3 (an independent reference to beta = 1e14 puts it 0.042 deg above the free
+        # fit's theta_inf, outside that fit's error).  Its uncertainty covers both fits.
+        out["theta_inf_fixed_deg"] = float(fixed[0])
+        out["theta_inf_fixed_deg_err"] = float(max(ferr[0], abs(fixed[0] - popt[0])))
         out["theta_inf_deg_err"] = float(
             max(out["theta_inf_deg_err"], ferr[0], abs(fixed[0] - popt[0]))
         )

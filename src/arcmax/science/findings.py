@@ -181,7 +181,7 @@ def _asymptotics_figure(data: dict, laws: list[dict], path: Path, plt) -> None:
             fitted = 90.0 - np.degrees(np.exp(law["b"] - law["k"] * np.log(beta)))
         else:  # p > 2
             fitted = law["theta_inf_deg"] - law["A"] * beta ** (-law["gamma"])
-            high.axhline(law["theta_inf_deg"], color=colour, ls="--", lw=0.8)
+            high.axhline(law["theta_inf_fixed_deg"], color=colour, ls="--", lw=0.8)
         high.semilogx(beta, fitted, "-", color=colour, lw=1)
     low.axhline(1e-7, color="0.5", ls=":", lw=1)
     low.annotate("engine resolution (~1e-7°)", (0.6, 1.3e-7), color="0.4", fontsize=8)
@@ -237,13 +237,14 @@ def asymptotics_section(out: Path, plt) -> str:
         if "k" in r:
             return (
                 f"δ* = e^{r['b']:.3f}(±{r['b_err']:.3f}) β^−{r['k']:.4f}(±{r['k_err']:.4f})"
-                " (radians)"
+                " (radians) over the betas; the local slope still rises at their end"
             )
         if "theta_inf_deg" in r:
             return (
-                f"θ* = {r['theta_inf_deg']:.3f}(±{r['theta_inf_deg_err']:.3f})° − "
-                f"{r['A']:.3f}(±{r['A_err']:.3f}) β^−{r['gamma']:.3f}(±{r['gamma_err']:.3f});"
-                f" theory γ = 1 − 2/p = {r['gamma_theory']:.3f}"
+                f"θ* → {r['theta_inf_fixed_deg']:.3f}(±{r['theta_inf_fixed_deg_err']:.3f})° "
+                f"(fitted with the theory's γ = 1 − 2/p = {r['gamma_theory']:.3f}); over the "
+                f"betas: θ* = {r['theta_inf_deg']:.3f}(±{r['theta_inf_deg_err']:.3f})° − "
+                f"{r['A']:.3f}(±{r['A_err']:.3f}) β^−{r['gamma']:.3f}(±{r['gamma_err']:.3f})"
             )
         return r.get("regime", "")  # pragma: no cover
 

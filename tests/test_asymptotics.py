@@ -36,12 +36,23 @@ def test_vacuum_limit_of_the_expansion():
     assert math.isnan(nv["delta_star_deg"])  # C > 0: 90 deg is a minimum
 
 
-@pytest.mark.parametrize("p, beta", [(1.0, 20.0), (1.5, 1000.0), (1.0, 15.0)])
-def test_near_vertical_law_matches_engine(p, beta):
+@pytest.mark.parametrize(
+    "p, beta, rel",
+    [
+        (1.0, 20.0, 2e-3),
+        (1.5, 1000.0, 2e-3),
+        (1.0, 15.0, 2e-3),
+        # p < 1: the law misses terms of order (delta U)^p (NEAR_VERTICAL_MAX_RAD's note),
+        # which shrink with delta*.
+        (0.5, 2.8, 6e-2),
+        (0.75, 6.0, 2e-2),
+    ],
+)
+def test_near_vertical_law_matches_engine(p, beta, rel):
     nv = asy.near_vertical(p, beta)
     theta, unc, ok = theta_max(p, beta)
     assert ok and unc < 1e-3 * (90.0 - theta)  # resolved by the engine
-    assert nv["delta_star_deg"] == pytest.approx(90.0 - theta, rel=2e-3)
+    assert nv["delta_star_deg"] == pytest.approx(90.0 - theta, rel=rel)
 
 
 def test_linear_rate_is_exponential():

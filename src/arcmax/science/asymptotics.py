@@ -59,8 +59,12 @@ import numpy as np
 #: coefficients: large enough that L(delta) - L(90) ~ delta^2 beta^(-2/p) stays far above L's
 #: 1e-15 resolution, small enough that the O(delta^4) terms are tiny (they are fitted too).
 NEAR_VERTICAL_DELTAS = np.logspace(-5, -2.5, 12)
-#: The near-vertical law is used where it predicts delta* below this (radians, ~1.1 deg);
-#: its error there is measured (tests) at a few 1e-4 relative.
+#: The near-vertical law is used where it predicts delta* below this (radians, ~1.1 deg)
+#: and the engine does not resolve delta* (law_data_many).  Its error in delta*, against the
+#: engine where that resolves it (tests): up to 2e-3 relative for p >= 1 (3e-7 at p = 1,
+#: beta = 20), but for p < 1, where the drag's |v|^(p-1), singular at the apex, adds terms
+#: of order (delta U)^p that the fit does not model, it grows with delta*: at p = 0.5, 5% at
+#: delta* = 0.009 deg, 11% at 0.023 deg, 24% at 0.14 deg; at p = 0.75, 1.6% at 0.03 deg.
 NEAR_VERTICAL_MAX_RAD = 0.02
 
 
@@ -287,8 +291,14 @@ def law_data_many(betas_by_p: dict[float, np.ndarray]) -> dict[float, dict[str, 
         part = slice(start, start + b.size)
         start += b.size
         delta = np.array([law["delta_star_deg"] for law in laws[part]])
+        # ln(delta*) from the engine where it resolves delta* (to 1e-3 relative), from the
+        # law beyond: for p < 1 the law is 5-25% off at delta* of 0.01-0.1 deg (see
+        # NEAR_VERTICAL_MAX_RAD), which the fits of ln(delta*) would have taken in.
+        engine = 90.0 - best["theta_max_deg"][part]
+        resolved = engine > 1e3 * best["theta_max_uncertainty_deg"][part]
         with np.errstate(invalid="ignore", divide="ignore"):
             e = np.where(delta > 0, np.log(np.radians(delta)), np.nan)
+            e = np.where(resolved & (engine > 0), np.log(np.radians(engine)), e)
         out[p] = {
             "beta": b,
             "theta_deg": best["theta_max_deg"][part],

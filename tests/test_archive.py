@@ -352,3 +352,25 @@ def test_duplicate_members_are_rejected(small_archive: Path, tmp_path: Path) -> 
         f"{target}: appears 2 times in the archive; duplicate members are rejected"
     ]
     assert cli_main(["verify", str(path)]) == 1
+
+
+def test_the_source_holds_the_grid_sheet_of_a_study_inside_the_project(tmp_path: Path) -> None:
+    """A study from a sheet reruns from the archive's source/ only if the sheet is there, at
+    the path its config gives; a sheet outside the project cannot be put there."""
+    from arcmax.data.archive import source_files
+
+    (tmp_path / "Snakefile").write_text("")
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text("study: x\n")
+    sheet = tmp_path / "sheets" / "grid.tsv"
+    sheet.parent.mkdir()
+    sheet.write_text("model\tn\tv0\tp\n")
+    plain = source_files(tmp_path)
+    assert plain == [tmp_path / "Snakefile", tmp_path / "config" / "config.yaml"]
+    assert source_files(tmp_path, "sheets/grid.tsv") == [*plain, tmp_path / "sheets/grid.tsv"]
+    assert source_files(tmp_path, sheet) == [*plain, sheet]  # absolute, inside
+    assert source_files(tmp_path, "config/config.yaml") == plain  # already there
+    outside = tmp_path.parent / "elsewhere.tsv"
+    outside.write_text("model\tn\tv0\tp\n")
+    assert source_files(tmp_path, outside) == plain
+    assert source_files(tmp_path, "sheets/missing.tsv") == plain

@@ -11,7 +11,10 @@ rule archive:
 # What it takes to run the study again, archived under source/ (arcmax.data.archive.
 # source_files): relative to the working directory, so that a moved or copied project records
 # the same inputs.
-WORKFLOW_SOURCES = [os.path.relpath(path) for path in source_files(workflow.basedir)]
+WORKFLOW_SOURCES = [
+    os.path.relpath(path)
+    for path in source_files(workflow.basedir, STUDY.config.get("grid_sheet"))
+]
 
 
 rule build_archive:

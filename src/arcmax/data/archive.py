@@ -551,12 +551,17 @@ SOURCE_FOLDERS = ("workflow", "config", "profiles", "src/arcmax")
 SOURCE_FILES = ("pyproject.toml", "uv.lock", "README.md")
 
 
-def source_files(base: str | os.PathLike[str]) -> list[Path]:
+def source_files(
+    base: str | os.PathLike[str], grid_sheet: str | os.PathLike[str] | None = None
+) -> list[Path]:
     """The project's files that an archive holds under ``source/``, so that
     ``cd <study>/source && uv run snakemake --cores 2 --configfile ../config.yaml`` runs the
     archived study again: the root ``Snakefile`` first, then :data:`SOURCE_FOLDERS` (sorted)
     and :data:`SOURCE_FILES` (``README.md`` is the package's readme, which its build needs).
-    Those the project does not have are left out.
+    Those the project does not have are left out.  The study's ``grid_sheet``, when it is a
+    file inside ``base`` (a relative path is relative to ``base``, the working directory),
+    is added at its place, so that the rerun finds it where the config says; a sheet outside
+    the project is not (the rerun then needs it at the same path).
     """
     base = Path(base)
     skip = {"__pycache__", ".pytest_cache", ".ruff_cache"}
@@ -567,7 +572,13 @@ def source_files(base: str | os.PathLike[str]) -> list[Path]:
         if path.is_file() and not skip & set(path.parts) and path.suffix != ".pyc"
     ]
     extra = [Path(base, name) for name in SOURCE_FILES]
-    return [Path(base, "Snakefile"), *files, *(path for path in extra if path.is_file())]
+    out = [Path(base, "Snakefile"), *files, *(path for path in extra if path.is_file())]
+    if grid_sheet is not None:
+        sheet = Path(base, grid_sheet).resolve()
+        inside = sheet.is_relative_to(base.resolve())
+        if inside and sheet.is_file() and sheet not in {path.resolve() for path in out}:
+            out.append(Path(base, grid_sheet))
+    return out
 
 
 def build_study_archive(

@@ -676,3 +676,37 @@ def test_an_archived_config_with_its_resolved_block_loads_and_is_checked() -> No
     del partial["resolved"]["featured"]
     with pytest.raises(ConfigError, match="resolved: must be a mapping of points, angles_deg"):
         load_study(partial, SCHEMA, SHEET_SCHEMA)
+
+
+def test_json_study_files_are_checked_as_json(tmp_path) -> None:
+    """Snakemake reads a config as JSON first: tabs (JSON allows them, YAML does not) pass,
+    and a key given twice in one object is refused, as in YAML."""
+    import json
+
+    tabbed = tmp_path / "tabbed.json"
+    tabbed.write_text(json.dumps({"study": "tj", "grid": {"n": [1.0]}}, indent="\t"))
+    assert yaml_syntax_error(tabbed) is None
+    twice = tmp_path / "twice.json"
+    twice.write_text('{"study": "a", "g": 1.0, "g": 2.0}')
+    assert yaml_syntax_error(twice) == (
+        f"{twice}: not valid JSON: key 'g' given twice in one object; give each key once"
+    )
+
+
+def test_yaml_loopholes_of_merge_keys_and_tags_are_closed(tmp_path) -> None:
+    merges = tmp_path / "merges.yaml"
+    merges.write_text("angles: {<<: {start: 10}, <<: {start: 20}, stop: 80, step: 10}\n")
+    assert "key '<<' given twice" in yaml_syntax_error(merges)
+    tagged = tmp_path / "tagged.yaml"
+    tagged.write_text('grid: {n: [!!int "0x10"]}\n')
+    assert "0x10 is read as 16" in yaml_syntax_error(tagged)
+    fine = tmp_path / "fine.yaml"
+    fine.write_text('grid: {n: [!!float "1.5", !!int "2"]}\n')
+    assert yaml_syntax_error(fine) is None
+
+
+def test_a_null_resolved_block_is_refused() -> None:
+    config = merge_onto_default({"study": "r"})
+    config["resolved"] = None
+    with pytest.raises(ConfigError, match="resolved: must be a mapping of points"):
+        load_study(config, SCHEMA, SHEET_SCHEMA)

@@ -161,8 +161,9 @@ def _strict_loader() -> type:
                 seen: dict[Any, Any] = {}
                 for key_node, _ in node.value:
                     if key_node.tag == "tag:yaml.org,2002:merge":
-                        continue  # `<<: *anchor`: keys given here override merged ones
-                    key = self.construct_object(key_node, deep=True)
+                        key = "<<"  # `<<: *anchor`: keys given here override merged ones
+                    else:
+                        key = self.construct_object(key_node, deep=True)
                     try:
                         first = seen.setdefault(key, key_node.start_mark)
                     except TypeError:  # an unhashable key: the base class reports it
@@ -178,8 +179,8 @@ def _strict_loader() -> type:
             return super().construct_mapping(node, deep=deep)
 
         def _plain_number(self, node, construct):
-            value = construct(self, node)
-            if node.style is None and not _PLAIN_YAML_NUMBER.fullmatch(node.value):
+            value = construct(self, node)  # (a quoted scalar gets here only by a !!tag)
+            if not _PLAIN_YAML_NUMBER.fullmatch(node.value):
                 raise yaml.constructor.ConstructorError(
                     None,
                     None,
@@ -201,6 +202,19 @@ def _strict_loader() -> type:
     return StrictLoader
 
 
+class _JsonKeyTwice(Exception):
+    """A JSON object gave a key twice (json keeps the last one)."""
+
+
+def _unique_json_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _JsonKeyTwice(f"key {key!r} given twice in one object")
+        out[key] = value
+    return out
+
+
 def yaml_syntax_error(path: str | Path) -> str | None:
     """The YAML syntax error of a config file, with file, line and column; None if it parses.
 
@@ -209,13 +223,27 @@ def yaml_syntax_error(path: str | Path) -> str | None:
     Snakemake, would keep the last one silently), and so is a number that PyYAML reads by
     YAML 1.1's rules where YAML 1.2 differs (``010`` as 8, ``1:30`` as 90, ``1_0`` as 10).
     """
+    import json
+
     import yaml
 
     try:
         with open(path, encoding="utf-8") as fh:
-            yaml.load(fh, Loader=_strict_loader())  # a safe loader
+            text = fh.read()
     except OSError as err:
         return f"{path}: cannot be read ({err.strerror})"
+    # Snakemake reads a config as JSON first, then as YAML: a JSON file (which may hold tabs,
+    # which YAML refuses) is checked as JSON, for a key given twice in one object.
+    try:
+        json.loads(text, object_pairs_hook=_unique_json_keys)
+    except _JsonKeyTwice as err:
+        return f"{path}: not valid JSON: {err}; give each key once"
+    except ValueError:
+        pass  # not JSON: YAML's turn
+    else:
+        return None
+    try:
+        yaml.load(text, Loader=_strict_loader())  # a safe loader
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None) or getattr(err, "context_mark", None)
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(path)

@@ -163,7 +163,7 @@ def load_study(
     rules = _load_yaml(schema)
     # An archive's config.yaml (resolved_config) also lists what it resolved to: that is
     # checked against what this code resolves the config to, below, not against the schema.
-    given_resolved = config.pop("resolved", None)
+    given_resolved = config.pop("resolved", _NOT_GIVEN)
     _coerce_numbers(config, rules)  # first: "1e999" is read as inf
     _check_finite(config, [])
     _schema_validate(config, schema)
@@ -221,9 +221,13 @@ def load_study(
     )
     _check_shard_count(study)
     check_path_lengths(study, base_dir)
-    if given_resolved is not None:
+    if given_resolved is not _NOT_GIVEN:
         _check_resolved(study, given_resolved)
     return study
+
+
+#: ``resolved`` absent from a config (``resolved: null`` is a value, and refused).
+_NOT_GIVEN = object()
 
 
 def _check_resolved(study: Study, given: Any) -> None:

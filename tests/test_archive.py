@@ -14,6 +14,7 @@ import tarfile
 from pathlib import Path
 
 import pytest
+import yaml
 
 from arcmax.cli import main as cli_main
 from arcmax.data.archive import archive_bytes, build_archive, verify_archive
@@ -374,3 +375,48 @@ def test_the_source_holds_the_grid_sheet_of_a_study_inside_the_project(tmp_path:
     outside.write_text("model\tn\tv0\tp\n")
     assert source_files(tmp_path, outside) == plain
     assert source_files(tmp_path, "sheets/missing.tsv") == plain
+
+
+def test_a_linked_source_file_is_archived_under_its_own_name(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """build_study_archive had followed links: a config/ file linked to one outside the
+    project crashed the build, and one linked inside was stored under its target's name."""
+    from arcmax.data import archive
+    from arcmax.data.archive import build_study_archive, source_files
+
+    # The source's paths only: a study without results (its data checks are tested above).
+    monkeypatch.setattr(archive, "_check_consistent", lambda config, members: None)
+
+    project, elsewhere = tmp_path / "project", tmp_path / "elsewhere"
+    (project / "config").mkdir(parents=True)
+    elsewhere.mkdir()
+    (project / "Snakefile").write_text("# the workflow\n")
+    (elsewhere / "sheet.tsv").write_text("model\tn\tv0\tp\n")
+    (project / "config" / "sheet.tsv").symlink_to(elsewhere / "sheet.tsv")
+    (project / "local.tsv").write_text("local\n")
+    (project / "config" / "local.tsv").symlink_to(project / "local.tsv")
+    from arcmax.study import load_study, resolved_config
+
+    repo = Path(__file__).parents[1]
+    config = yaml.safe_load((repo / "config" / "config.yaml").read_text())
+    schemas = repo / "workflow" / "schemas"
+    config = resolved_config(
+        load_study(config, schemas / "config.schema.yaml", schemas / "grid_sheet.schema.yaml")
+    )
+    study = project / "results" / "paper"
+    study.mkdir(parents=True)
+    sources = source_files(project)
+    assert project / "config" / "sheet.tsv" in sources
+    out = build_study_archive(
+        tmp_path / "paper.tar.gz",
+        root=study,
+        files=[],
+        config=config,
+        sources=[str(path) for path in sources],
+        source_root=project,
+    )
+    members = _members(out.read_bytes())
+    assert members["paper/source/config/sheet.tsv"] == b"model\tn\tv0\tp\n"
+    assert members["paper/source/config/local.tsv"] == b"local\n"
+    assert "paper/source/local.tsv" not in members

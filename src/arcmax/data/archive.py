@@ -574,9 +574,9 @@ def source_files(
     extra = [Path(base, name) for name in SOURCE_FILES]
     out = [Path(base, "Snakefile"), *files, *(path for path in extra if path.is_file())]
     if grid_sheet is not None:
-        sheet = Path(base, grid_sheet).resolve()
-        inside = sheet.is_relative_to(base.resolve())
-        if inside and sheet.is_file() and sheet not in {path.resolve() for path in out}:
+        sheet = Path(os.path.abspath(Path(base, grid_sheet)))  # links not followed
+        inside = sheet.is_relative_to(os.path.abspath(base))
+        if inside and sheet.is_file() and sheet not in {Path(os.path.abspath(p)) for p in out}:
             out.append(Path(base, grid_sheet))
     return out
 
@@ -635,8 +635,22 @@ def build_study_archive(
     members["software.json"] = (json.dumps(software, indent=2, sort_keys=True) + "\n").encode()
     members["README.md"] = data_card(config, software).encode()
     for path in sorted(sources or []):
-        rel = Path(path).resolve().relative_to(Path(source_root).resolve()).as_posix()
+        # By the path as listed, not its target: a link is stored under its own name.
+        rel = Path(os.path.relpath(os.path.abspath(path), os.path.abspath(source_root)))
+        if rel.parts[:1] == ("..",):
+            raise ValueError(f"{path}: a source file outside {source_root}")
+        rel = rel.as_posix()
         members[f"{SOURCE_DIR}/{rel}"] = Path(path).read_bytes()
+    sheet = config.get("grid_sheet")
+    if sheet and f"{SOURCE_DIR}/{PurePosixPath(str(sheet))}" not in members:
+        import sys
+
+        print(
+            f"arcmax: warning: the grid sheet {sheet} is not archived under {SOURCE_DIR}/ at "
+            "the path the config gives (it is outside the project, or the path is absolute): "
+            f"a rerun from the archive's {SOURCE_DIR}/ needs it at that path",
+            file=sys.stderr,
+        )
     digests = {name: file_digest(source) for name, source in members.items()}
     members[CRATE_METADATA] = crate_metadata(
         str(config["study"]),

@@ -81,10 +81,11 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
   the theta*(p, beta) formula.
 - `config.yaml`: the resolved config (defaults filled in, grid and angles expanded).
 - `software.json`: the versions of the software that made the results.
-- `source/`: what made them, complete: the workflow (root `Snakefile`, `workflow/`), its
-  configs and profile, the arcmax package (`src/arcmax/`, `pyproject.toml`) and `uv.lock`,
-  which pins every package.  `cd source && uv run snakemake --cores 2 --configfile
-  ../config.yaml` runs the study again into `source/results/`, to the same bytes (the
+- `source/`: what made them: the workflow (root `Snakefile`, `workflow/`), its configs and
+  profile, the arcmax package (`src/arcmax/`, `pyproject.toml`), `uv.lock`, which pins every
+  package, and the grid sheet when the config names one inside the project.
+  `cd source && uv run snakemake --cores 2 --configfile ../config.yaml` runs the study
+  again into `source/results/`, to the same bytes (the
   resolved points and angles in `config.yaml` are checked against what the config resolves
   to).
 - `ro-crate-metadata.json`: the RO-Crate (Workflow Run Crate 0.5) describing every file, the

@@ -85,9 +85,8 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
   profile, the arcmax package (`src/arcmax/`, `pyproject.toml`), `uv.lock`, which pins every
   package, and the grid sheet when the config names one inside the project.
   `cd source && uv run snakemake --cores 2 --configfile ../config.yaml` runs the study
-  again into `source/results/`, to the same bytes (the
-  resolved points and angles in `config.yaml` are checked against what the config resolves
-  to).
+  again into `source/results/`, to the same bytes (the resolved points and angles in
+  `config.yaml` are checked against what the config resolves to).
 - `ro-crate-metadata.json`: the RO-Crate (Workflow Run Crate 0.5) describing every file, the
   workflow, the run and its parameters.
 - `manifest.json`: SHA-256 and size of every other file.  Check with `arcmax verify

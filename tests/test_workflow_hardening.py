@@ -32,6 +32,17 @@ from workflow_helpers import (
 NOT_RUN_OUTPUTS = ("report.html",)
 
 
+def _archived_members(project: Path) -> dict[str, bytes]:
+    """The members of ``project``'s small.tar.gz by path in the study, without the manifest
+    (to be repacked by ``build_archive``, which writes its own)."""
+    with tarfile.open(_results(project) / "small.tar.gz") as tar:
+        return {
+            m.name.split("/", 1)[1]: tar.extractfile(m).read()
+            for m in tar.getmembers()
+            if m.isfile() and not m.name.endswith("manifest.json")
+        }
+
+
 def _results(project: Path) -> Path:
     return project / "results"
 
@@ -413,12 +424,7 @@ def test_verify_checks_config_against_data(tmp_path: Path, small_run: Path) -> N
     """An archive whose config.yaml says g = 9.81 over data made with g = 1 fails verify."""
     from arcmax.data.archive import build_archive, verify_archive
 
-    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
-        members = {
-            m.name.split("/", 1)[1]: tar.extractfile(m).read()
-            for m in tar.getmembers()
-            if m.isfile() and not m.name.endswith("manifest.json")
-        }
+    members = _archived_members(small_run)
     assert verify_archive(_results(small_run) / "small.tar.gz") == []
     config = yaml.safe_load(members["config.yaml"])
     config["g"] = 9.81
@@ -441,12 +447,7 @@ def test_verify_checks_each_shards_rows_and_id(tmp_path: Path, small_run: Path) 
 
     from arcmax.data.archive import build_archive, verify_archive
 
-    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
-        members = {
-            m.name.split("/", 1)[1]: tar.extractfile(m).read()
-            for m in tar.getmembers()
-            if m.isfile() and not m.name.endswith("manifest.json")
-        }
+    members = _archived_members(small_run)
     optima = "optima/model=linear/shard-0000.parquet"
     table = pq.read_table(io.BytesIO(members[optima]))
     dropped = io.BytesIO()
@@ -481,12 +482,7 @@ def test_a_shard_whose_pages_cannot_be_read_is_neither_archived_nor_verified(
 
     from arcmax.data.archive import _check_consistent, build_archive, verify_archive
 
-    with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
-        members = {
-            m.name.split("/", 1)[1]: tar.extractfile(m).read()
-            for m in tar.getmembers()
-            if m.isfile() and not m.name.endswith("manifest.json")
-        }
+    members = _archived_members(small_run)
     sweep = "sweeps/model=linear/shard-0000.parquet"
     damaged = bytearray(members[sweep])
     damaged[8] ^= 0xFF  # inside the first page header, after the magic bytes

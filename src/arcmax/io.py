@@ -178,6 +178,21 @@ def write_text(text: str, path: str | os.PathLike[str]) -> Path:
     return Path(path)
 
 
+class KeyTwiceError(ValueError):
+    """A JSON object that gives a key twice (:func:`unique_keys`)."""
+
+
+def unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """``object_pairs_hook`` for :func:`json.loads` that refuses a key given twice in one
+    object, where json would keep the last one silently; raises :class:`KeyTwiceError`."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise KeyTwiceError(f"key {key!r} given twice in one object")
+        out[key] = value
+    return out
+
+
 def json_safe(data: Any) -> Any:
     """``data`` with every non-finite float (NaN, +-Infinity) replaced by ``None``.
 

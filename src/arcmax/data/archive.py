@@ -25,7 +25,7 @@ from collections.abc import Mapping
 from pathlib import Path, PurePosixPath
 from typing import BinaryIO
 
-from arcmax.io import atomic_output
+from arcmax.io import atomic_output, unique_keys
 
 #: Name of the manifest inside the top folder of an archive.
 MANIFEST = "manifest.json"
@@ -402,16 +402,6 @@ def _check_duplicates(names: Mapping[str, int]) -> list[str]:
     ]
 
 
-def _unique_keys(pairs: list[tuple[str, object]]) -> dict[str, object]:
-    """A JSON object, refused when a key repeats (json.loads would keep the last)."""
-    out: dict[str, object] = {}
-    for key, value in pairs:
-        if key in out:
-            raise ValueError(f"key {key!r} appears twice")
-        out[key] = value
-    return out
-
-
 def _read_manifest(
     name: str, raw: bytes | None
 ) -> tuple[dict[str, dict[str, object]] | None, list[str]]:
@@ -425,7 +415,7 @@ def _read_manifest(
             f"{name}: larger than {MAX_METADATA_BYTES} bytes, not read; cannot check the files"
         ]
     try:
-        manifest = json.loads(raw, object_pairs_hook=_unique_keys)
+        manifest = json.loads(raw, object_pairs_hook=unique_keys)
         listed = manifest["files"]
         if not isinstance(listed, dict):
             raise TypeError("files is not a mapping")

@@ -202,19 +202,6 @@ def _strict_loader() -> type:
     return StrictLoader
 
 
-class _JsonKeyTwice(Exception):
-    """A JSON object gave a key twice (json keeps the last one)."""
-
-
-def _unique_json_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in pairs:
-        if key in out:
-            raise _JsonKeyTwice(f"key {key!r} given twice in one object")
-        out[key] = value
-    return out
-
-
 def yaml_syntax_error(path: str | Path) -> str | None:
     """The YAML syntax error of a config file, with file, line and column; None if it parses.
 
@@ -227,6 +214,8 @@ def yaml_syntax_error(path: str | Path) -> str | None:
 
     import yaml
 
+    from arcmax.io import KeyTwiceError, unique_keys
+
     try:
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
@@ -235,8 +224,8 @@ def yaml_syntax_error(path: str | Path) -> str | None:
     # Snakemake reads a config as JSON first, then as YAML: a JSON file (which may hold tabs,
     # which YAML refuses) is checked as JSON, for a key given twice in one object.
     try:
-        json.loads(text, object_pairs_hook=_unique_json_keys)
-    except _JsonKeyTwice as err:
+        json.loads(text, object_pairs_hook=unique_keys)
+    except KeyTwiceError as err:
         return f"{path}: not valid JSON: {err}; give each key once"
     except ValueError:
         pass  # not JSON: YAML's turn

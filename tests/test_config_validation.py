@@ -710,3 +710,22 @@ def test_a_null_resolved_block_is_refused() -> None:
     config["resolved"] = None
     with pytest.raises(ConfigError, match="resolved: must be a mapping of points"):
         load_study(config, SCHEMA, SHEET_SCHEMA)
+
+
+@pytest.mark.parametrize(
+    ("cell", "message"),
+    [
+        ("1_0", "n = '1_0': must be a number (digits, with an optional dot and exponent)"),
+        ("fast", "n = 'fast': must be a number (digits, with an optional dot and exponent)"),
+        ("nan", "n = 'nan': must be a finite number"),
+        ("-inf", "n = '-inf': must be a finite number"),
+    ],
+)
+def test_a_sheet_cell_that_is_no_number_says_so(tmp_path, cell, message) -> None:
+    """Python's float reads 1_0 as 10 (pandas does not), so the sheet had called it "not a
+    finite number"; it is not a number in a sheet."""
+    sheet = tmp_path / "sheet.tsv"
+    sheet.write_text(f"model\tn\tv0\tp\nlinear\t{cell}\t1.0\t\n")
+    with pytest.raises(ConfigError) as info:
+        load_study(merge_onto_default({"grid_sheet": str(sheet)}), SCHEMA, SHEET_SCHEMA)
+    assert str(info.value).endswith(f"row 1: {message}"), str(info.value)

@@ -333,7 +333,11 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
         given = (text != "").to_numpy()
         numbers = pd.to_numeric(text.where(text != "", "nan"), errors="coerce").to_numpy(float)
         for i in np.flatnonzero(given & np.isnan(numbers)):
-            message = "must be a finite number" if _is_float(text.iloc[i]) else "must be a number"
+            message = (
+                "must be a finite number"
+                if _is_not_finite(text.iloc[i])
+                else "must be a number (digits, with an optional dot and exponent)"
+            )
             raise ConfigError(f"{where} row {i + 1}: {col} = {text.iloc[i]!r}: {message}")
         bad = given & ~np.isfinite(numbers)
         if bad.any():
@@ -410,9 +414,6 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
     return points
 
 
-def _is_float(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
+def _is_not_finite(text: str) -> bool:
+    """Whether ``text`` spells infinity or NaN (which float() reads, as it reads ``1_0``)."""
+    return text.strip().lower().lstrip("+-") in ("inf", "infinity", "nan")

@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -108,27 +107,21 @@ def _plain(value: float) -> str:
     return f"{float(value):.12g}"
 
 
-#: A number as the CLI takes it: digits with an optional dot and exponent (``1e-3``, ``.5``,
-#: ``-2``), or inf/nan for the value checks to refuse by name.  Python's ``float`` also takes
-#: ``1_0`` (10) and other scripts' digits; the grid sheet refuses them.
-_NUMBER = re.compile(
-    r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?(inf|infinity|nan)", re.I
-)
-
-
 def _number(text: str) -> float:
-    """One number of the command line (:data:`_NUMBER`); ValueError naming it otherwise."""
-    if not _NUMBER.fullmatch(text.strip()):
+    """One number of the command line: digits with an optional dot and exponent (``1e-3``,
+    ``.5``, ``-2``: :data:`arcmax.study.config.DECIMAL_NUMBER`), or inf/nan for the value
+    checks to refuse by name; ValueError otherwise.  Python's ``float`` also takes ``1_0``
+    (10) and other scripts' digits; the grid sheet refuses them."""
+    from arcmax.study.config import DECIMAL_NUMBER, NOT_FINITE_NUMBER
+
+    plain = text.strip()
+    if not (DECIMAL_NUMBER.fullmatch(plain) or NOT_FINITE_NUMBER.fullmatch(plain)):
         raise ValueError(f"not a number: {text!r}")
-    return float(text)
+    return float(plain)
 
 
-def _number_arg(text: str) -> float:
-    """:func:`_number` for argparse, whose message then reads "invalid number value: '1_0'"."""
-    return _number(text)
-
-
-_number_arg.__name__ = "number"
+# argparse names the type in its message: "invalid number value: '1_0'".
+_number.__name__ = "number"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -191,17 +184,15 @@ def _medium_args(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", required=True, choices=MODELS, help="drag model")
     parser.add_argument(
         "--n",
-        type=_number_arg,
+        type=_number,
         default=None,
         help="drag strength n >= 0 (1/s for linear, 1/m for quadratic; default 0)",
     )
-    parser.add_argument(
-        "--v0", type=_number_arg, default=1.0, help="launch speed, m/s (default 1)"
-    )
-    parser.add_argument("--g", type=_number_arg, default=1.0, help="gravity, m/s^2 (default 1)")
+    parser.add_argument("--v0", type=_number, default=1.0, help="launch speed, m/s (default 1)")
+    parser.add_argument("--g", type=_number, default=1.0, help="gravity, m/s^2 (default 1)")
     parser.add_argument(
         "--p",
-        type=_number_arg,
+        type=_number,
         default=None,
         help=f"velocity exponent, model {FREE_MODEL!r} only ({P_RANGE[0]:g}-{P_RANGE[1]:g})",
     )

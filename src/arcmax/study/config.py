@@ -110,10 +110,14 @@ def _schema_validate(data: Any, schema: str | Path, prefix: str = "") -> None:
 GRID_KEYS = ("grid", "grid_sheet")
 
 
-#: A number in YAML 1.2's core schema.  PyYAML (YAML 1.1), which Snakemake reads configs with,
+#: A number in YAML 1.2's core schema, and as the CLI and the grid sheet take one: digits
+#: with an optional dot and exponent.  PyYAML (YAML 1.1), which Snakemake reads configs with,
 #: takes ``1e-3`` (no dot) for a string; :func:`_coerce_numbers` reads such strings as numbers
 #: where the schema wants a number.
-_YAML12_NUMBER = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+DECIMAL_NUMBER = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+#: The spellings of infinity and NaN that Python's ``float`` reads: refused by name, as not
+#: finite, where numbers are read from text (the CLI, the grid sheet).
+NOT_FINITE_NUMBER = re.compile(r"[-+]?(inf|infinity|nan)", re.IGNORECASE)
 
 
 def _load_yaml(path: str | Path) -> Any:
@@ -290,7 +294,7 @@ def _coerce_numbers(node: Any, schema: Mapping[str, Any]) -> Any:
     kinds = schema.get("type", [])
     kinds = kinds if isinstance(kinds, list) else [kinds]
     if isinstance(node, str) and ("number" in kinds or "integer" in kinds):
-        if _YAML12_NUMBER.fullmatch(node.strip()):
+        if DECIMAL_NUMBER.fullmatch(node.strip()):
             value = float(node)
             if "number" in kinds:
                 return value

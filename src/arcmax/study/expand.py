@@ -16,7 +16,7 @@ from arcmax.models import (
     P_RANGE,
 )
 from arcmax.study.canonical import CANONICAL_DIGITS, canonical_float, canonical_number
-from arcmax.study.config import _load_yaml, _show
+from arcmax.study.config import NOT_FINITE_NUMBER, _load_yaml, _show
 from arcmax.study.errors import ConfigError
 from arcmax.study.grid import GridPoint
 
@@ -335,7 +335,7 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
         for i in np.flatnonzero(given & np.isnan(numbers)):
             message = (
                 "must be a finite number"
-                if _is_not_finite(text.iloc[i])
+                if NOT_FINITE_NUMBER.fullmatch(text.iloc[i])
                 else "must be a number (digits, with an optional dot and exponent)"
             )
             raise ConfigError(f"{where} row {i + 1}: {col} = {text.iloc[i]!r}: {message}")
@@ -412,8 +412,3 @@ def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
         seen[point] = row
         points.append(point)
     return points
-
-
-def _is_not_finite(text: str) -> bool:
-    """Whether ``text`` spells infinity or NaN (which float() reads, as it reads ``1_0``)."""
-    return text.strip().lower().lstrip("+-") in ("inf", "infinity", "nan")

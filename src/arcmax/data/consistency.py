@@ -74,16 +74,16 @@ class StudyConsistency:
                 table = table.select(columns)
                 self.maxima = {c: table.column(c).to_pylist() for c in table.column_names}
             else:
-                footer = pq.read_metadata(data)  # the footer only: schema metadata and rows
-                self.metas[name] = {
-                    k.decode()[len("arcmax.") :]: v.decode()
-                    for k, v in (footer.metadata or {}).items()
-                    if k.startswith(b"arcmax.")
-                }
-                self.rows[name] = footer.num_rows
-                if self.read_data:  # every page decoded (and dropped): readable, not just listed
-                    data = pa.BufferReader(source) if isinstance(source, bytes) else source
-                    pq.read_table(data, use_threads=False)
+                with pq.ParquetFile(data) as shard:  # opened once for footer and pages
+                    footer = shard.metadata  # schema metadata and rows
+                    self.metas[name] = {
+                        k.decode()[len("arcmax.") :]: v.decode()
+                        for k, v in (footer.metadata or {}).items()
+                        if k.startswith(b"arcmax.")
+                    }
+                    self.rows[name] = footer.num_rows
+                    if self.read_data:  # every page decoded (and dropped): readable too
+                        shard.read(use_threads=False)
         except Exception as err:  # any unreadable file is a reported problem
             self.read_errors.append(f"{name}: unreadable ({type(err).__name__}: {err})")
 

@@ -72,8 +72,7 @@ def angle_grid_deg(start: float, stop: float, step: float) -> tuple[float, ...]:
         )
     ratio = (stop - start) / step
     if ratio + 1 > MAX_ANGLES:
-        count = round(ratio) if ratio < 1e15 else None
-        many = f"{count + 1}" if count is not None else f"about {ratio:.3g}"
+        many = f"{round(ratio) + 1}" if ratio < 1e15 else f"about {ratio:.3g}"
         # The smallest step that keeps the grid within the cap, rounded *up* so that the hint
         # is itself allowed (and never the step just refused).
         hint = _round_up((stop - start) / (MAX_ANGLES - 1))

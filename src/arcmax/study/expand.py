@@ -260,10 +260,10 @@ def _check_row_widths(path: Path, where: str) -> None:
             text = line.rstrip("\r\n")
             if not text.strip() or text.lstrip().startswith("#"):
                 continue
-            cells = len(text.split("\t"))
+            cells = text.split("\t")
             if width is None:
-                width = cells
-                names = [name.strip() for name in text.split("\t")]
+                width = len(cells)
+                names = [name.strip() for name in cells]
                 twice = [name for i, name in enumerate(names) if name in names[:i]]
                 if twice:
                     raise ConfigError(
@@ -272,9 +272,9 @@ def _check_row_widths(path: Path, where: str) -> None:
                     )
                 continue
             row += 1
-            if cells > width:
+            if len(cells) > width:
                 raise ConfigError(
-                    f"{where} row {row}: {cells} tab-separated cells, but the header has "
+                    f"{where} row {row}: {len(cells)} tab-separated cells, but the header has "
                     f"{width} columns ({', '.join(SHEET_COLUMNS)})"
                 )
 

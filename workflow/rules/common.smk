@@ -29,8 +29,9 @@ def _load_study():
             print(f"arcmax: warning: {message}", file=sys.stderr)
 
     # Snakemake has parsed the study files, keeping the last of a key given twice; refuse that
-    # (config/config.yaml is checked by the Snakefile, before Snakemake reads it).
-    for path in workflow.overwrite_configfiles or ():
+    # (config/config.yaml is checked by the Snakefile, before Snakemake reads it).  Once, in
+    # the main process: its jobs run what it has checked.
+    for path in (workflow.overwrite_configfiles or ()) if main else ():
         if problem := yaml_syntax_error(os.path.relpath(path)):
             sys.exit(f"arcmax: config error: {problem}")
     try:

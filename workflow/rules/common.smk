@@ -207,6 +207,17 @@ def get_resolved_config(wildcards):
     return resolved_config(STUDY)
 
 
+def get_workflow_sources(wildcards):
+    """What it takes to run the study again, archived under source/
+    (arcmax.data.archive.source_files), relative to the working directory, so that a moved or
+    copied project records the same inputs.  An input function: the folders are listed only
+    where the archive is built, not each time a job reads the workflow."""
+    from arcmax.data.archive import source_files
+
+    sheet = STUDY.config.get("grid_sheet")
+    return [os.path.relpath(path) for path in source_files(workflow.basedir, sheet)]
+
+
 def get_archive_inputs(wildcards):
     """Every result file of the study: what the archive holds."""
     return {

@@ -127,3 +127,60 @@ def test_optimum_is_the_batched_optimum_of_one_point():
             batch["theta_max_deg"][-1], abs=max(1e-8, one["theta_max_uncertainty_deg"])
         )
         assert set(one) == set(batch)
+
+
+@pytest.mark.parametrize("kind", ["arc_length", "range"])
+def test_the_two_pass_bracket_finds_the_whole_grids_argmax(kind):
+    """The built-in grid is searched on 44 or 45 values a point (every 8th angle, then a
+    window round the best): its argmax, and the five values round it, must be the whole
+    grid's."""
+    from arcmax.core import optimize
+    from arcmax.engine import dimensionless_flights
+
+    rng = np.random.default_rng(7)
+    beta = np.concatenate([10 ** rng.uniform(-3, 6, 300), [1e-3, 1.0, 25.0, 1e3, 1e6]])
+    p = np.concatenate([rng.uniform(0.25, 4.0, 300), [0.25, 1.0, 4.0, 0.5, 2.0]])
+
+    def objective(index, theta):
+        return getattr(dimensionless_flights("power", p[index], beta[index], theta), kind)
+
+    grid = optimize.OBJECTIVES[kind].grid
+    index = np.arange(beta.size)
+    full = optimize._table(objective, index, grid)
+    two = optimize._bracket_table(objective, index, grid)
+    k = np.argmax(full, axis=1)
+    assert (np.argmax(two, axis=1) == k).all()
+    near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
+    assert np.isfinite(np.take_along_axis(two, near, axis=1)).all()
+    assert (np.isfinite(two).sum(axis=1) == optimize._WINDOW).all()
+    # The maxima lie in the grid's dense ends (the vertical; the range's low angles) as well
+    # as inside it.
+    ends = (k < 13) if kind == "range" else (k == grid.size - 1)
+    assert ends.any() and (k > 20).any()
+
+
+@pytest.mark.parametrize("kind", ["arc_length", "range"])
+def test_the_two_pass_bracket_on_every_cell_of_the_grid(kind):
+    """Unimodal stand-ins whose maximum visits every cell of the grid, and every place
+    inside each, falling steeply on one side or the other (so that the grid's argmax can lie
+    next to a neighbour of the best coarse angle): the window must hold the argmax and the
+    two values on each side of it every time."""
+    from arcmax.core import optimize
+
+    grid = optimize.OBJECTIVES[kind].grid
+    cells = np.linspace(0.0, 1.0, 41)[:-1]
+    top = (grid[:-1, None] + np.diff(grid)[:, None] * cells).ravel()  # every cell, 40 places
+    top = np.concatenate([top, top])
+    steep = np.repeat([1e3, 1e-3], top.size // 2)  # the right side's slope over the left's
+
+    def objective(index, theta):
+        d = theta - top[index]
+        return -np.where(d > 0, steep[index] * d, -d)
+
+    index = np.arange(top.size)
+    full = optimize._table(objective, index, grid)
+    two = optimize._bracket_table(objective, index, grid)
+    k = np.argmax(full, axis=1)
+    assert (np.argmax(two, axis=1) == k).all()
+    near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
+    assert (np.take_along_axis(two, near, axis=1) == np.take_along_axis(full, near, axis=1)).all()

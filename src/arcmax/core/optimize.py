@@ -9,11 +9,13 @@ works on arrays over points; no stage loops over points in Python.
 Method
 ------
 1. **Bracket.**  ``F`` is evaluated on a grid of angles shared by all points: the built-in
-   grid of the objective (:data:`OBJECTIVES`), or the caller's own sweep angles and values,
-   joined with the objective's *end* angles (the grid's extreme and near-vertical points,
-   evaluated here, but only for the points whose sweep maximum is at the edge of the sweep's
-   angles: elsewhere unimodality puts every end below it).  Its argmax ``k`` brackets the
-   maximum between the neighbours ``theta_(k-1), theta_(k+1)``: ``F`` is unimodal on ``(0, pi/2)``.
+   grid of the objective (:data:`OBJECTIVES`; in two passes, 44 or 45 values a point: every 8th
+   angle, then the 20 around the best of those, which hold the whole grid's argmax because
+   ``F`` is unimodal), or the caller's own sweep angles and values, joined with the
+   objective's *end* angles (the grid's extreme and near-vertical points, evaluated here,
+   but only for the points whose sweep maximum is at the edge of the sweep's angles:
+   elsewhere unimodality puts every end below it).  Its argmax ``k`` brackets the maximum
+   between the neighbours ``theta_(k-1), theta_(k+1)``: ``F`` is unimodal on ``(0, pi/2)``.
 2. **Root.**  ``theta*`` is the root of the slope, by the five-point central difference
 
    .. math::
@@ -73,10 +75,10 @@ reported uncertainty grows with it: ~2e-9 degrees at ``beta = 1e3``, ~5e-7 at ``
 Cost per point: with the caller's sweep for bracketing, the end angles (7 for the arc length,
 14 for the range; none where the sweep's maximum is inside its angles), 8 values for the
 bracket's slopes, 4 per Brent step (about 8 steps from a grid bracket, 5 to 6 from the
-quartic's) and 7 for the polish and the uncertainty; without it, the built-in grid (185 or
-192 angles) on top.  A point whose maximum is near the vertical costs instead 34 values for
-the vertical grid, about 40 golden-section steps of one value and 2 to 68 values for the
-flat width.
+quartic's) and 7 for the polish and the uncertainty; without it, 44 or 45 values of the built-in
+grid (185 or 192 angles) on top.  A point whose maximum is near the vertical costs instead
+34 values for the vertical grid, about 40 golden-section steps of one value and 2 to 68
+values for the flat width.
 """
 
 from __future__ import annotations
@@ -261,7 +263,7 @@ def maximise(
     everyone = np.arange(size)
     if theta is None:
         grid = spec.grid
-        table = _table(objective, everyone, grid)
+        table = _bracket_table(objective, everyone, grid)
     else:
         lo, hi = spec.window
         angles, first = np.unique(np.asarray(theta, dtype=float), return_index=True)
@@ -316,6 +318,38 @@ def _table(objective: Objective, index: np.ndarray, grid: np.ndarray) -> np.ndar
     at = np.broadcast_to(grid, (index.size, grid.size))
     rows = np.broadcast_to(index[:, None], at.shape)
     return np.asarray(objective(rows.ravel(), at.ravel()), dtype=float).reshape(at.shape)
+
+
+#: The built-in grid is searched in two passes (:func:`_bracket_table`): every this-many-th
+#: of its angles first (4 degrees apart on its 0.5-degree lattice), ...
+_COARSE_STRIDE = 8
+#: ... then, for each point, this many grid angles around the best of those.
+_WINDOW = 2 * _COARSE_STRIDE + 4
+
+
+def _bracket_table(objective: Objective, index: np.ndarray, grid: np.ndarray) -> np.ndarray:
+    """The objective of each point of ``index`` on the angles of ``grid`` that can hold its
+    maximum, ``-inf`` on the others; 2-D, as :func:`_table` but for fewer values.
+
+    ``F`` is unimodal, so the argmax of its values on the whole grid lies strictly between
+    the two neighbours of the best of every :data:`_COARSE_STRIDE`-th grid angle (and the
+    last, 90 degrees).  The second pass evaluates the :data:`_WINDOW` grid angles from two
+    before the lower neighbour on: they hold that argmax and the two angles on each side of
+    it that :func:`_vertex_estimate` takes, with one to spare on each side for values that
+    differ in their last bits between the passes.  The argmax, and so the bracket, is the
+    whole grid's (``tests/test_optimum_batched.py`` checks every cell of both grids); 44
+    values a point instead of 185 (arc length), 45 instead of 192 (range).
+    """
+    size = grid.size
+    if size < 2 * _WINDOW:
+        return _table(objective, index, grid)
+    coarse = np.unique(np.r_[np.arange(0, size, _COARSE_STRIDE), size - 1])
+    best = np.argmax(_table(objective, index, grid[coarse]), axis=1)
+    start = np.clip(coarse[np.maximum(best - 1, 0)] - 2, 0, size - _WINDOW)
+    cols = start[:, None] + np.arange(_WINDOW)
+    table = np.full((index.size, size), -np.inf)
+    table[np.arange(index.size)[:, None], cols] = _pairs(objective, index, grid[cols])
+    return table
 
 
 def _interior_root(

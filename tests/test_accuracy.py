@@ -107,6 +107,36 @@ def test_linear_flight_time_is_the_lambert_root():
                 assert tf == pytest.approx(float(mp.re(u) / beta), rel=1e-13)
 
 
+def test_lambert_w0_against_mpmath():
+    """The engine's own W_0 (no scipy.special) at z = -a e^{-a}, a from 1.01 to 1e6."""
+    from arcmax.core.linear import _lambert_w0
+
+    a = 1.0 + np.geomspace(1e-2, 1e6, 400)
+    z = -a * np.exp(-a)
+    w = _lambert_w0(z)
+    with mp.workdps(40):
+        ref = np.array([float(mp.lambertw(mp.mpf(float(x)))) for x in z])
+    zero = ref == 0.0  # z underflowed
+    assert zero.sum() > 100 and (w[zero] == 0.0).all()
+    err = np.max(np.abs(w[~zero] / ref[~zero] - 1.0))
+    assert err < 1e-14, f"{err:.2e}"
+
+
+def test_linear_flight_time_to_rounding():
+    """The closed-form flight time, from the W_0 guess and Newton, to a few ulps."""
+    from arcmax.core.linear import flight_time
+
+    s = np.sin(np.radians([0.5, 1.0, 10.0, 30.0, 60.0, 89.0, 90.0]))
+    worst = 0.0
+    for beta in (1e-2, 0.1, 1.0, 10.0, 1e3, 1e6):
+        for si, ti in zip(s, flight_time(s, beta), strict=True):
+            with mp.workdps(40):
+                a = 1 + beta * mp.mpf(float(si))
+                u = a + mp.lambertw(-a * mp.exp(-a))
+                worst = max(worst, abs(ti / float(mp.re(u) / beta) - 1))
+    assert worst < 4 * np.finfo(float).eps, f"{worst:.2e}"
+
+
 def test_quadratic_vertical_closed_form():
     # Up: H = log(1+beta)/(2 beta); down: v_f = (1+beta)^-1/2 (from v dv/dy = beta v^2 - 1).
     for beta in (1e-3, 1.0, 1000.0):

@@ -89,28 +89,24 @@ def test_study_exports_what_it_lists() -> None:
 
 
 def test_jobs_that_need_no_special_functions_load_no_scipy() -> None:
-    """scipy.special (about 0.2 s to import) is loaded only where a special function is
-    evaluated: a vacuum, quadratic or power-law shard (the vertical throw included: its
-    digamma is NumPy's, ``core.vertical._digamma``), and the maxima and fit jobs, never load
-    scipy."""
+    """No shard of any model loads scipy (``scipy.special`` alone costs a job 0.2-0.3 s): the
+    vertical throw's digamma is NumPy's (``core.vertical._digamma``), linear drag's Lambert W
+    the engine's own (``core.linear._lambert_w0``); nor do the maxima and fit jobs' modules,
+    nor an optimum without a sweep."""
     loaded = _loaded(
+        "import arcmax\n"
         "from arcmax.study import make_point\n"
         "from arcmax.data.compute import compute_shard\n"
         "import arcmax.data.tables, arcmax.data.shards, arcmax.data.columns\n"
-        "for model in ('vacuum', 'quadratic'):\n"
+        "for model in ('vacuum', 'linear', 'quadratic'):\n"
         "    pts = [make_point(model, 0.5, 1.0, None)]\n"
-        "    compute_shard(model, '0000', pts, 1.0, [20.0, 40.0])\n"
+        "    compute_shard(model, '0000', pts, 1.0, [0.5, 20.0, 40.0, 90.0])\n"
+        "    arcmax.optimum(model, n=0.0 if model == 'vacuum' else 2.0)\n"
         "pts = [make_point('power', n, 1.0, p) for n in (1e-3, 1, 1e3) for p in (0.25, 1.5, 4)]\n"
-        "compute_shard('power', '0000', pts, 1.0, [20.0, 45.0, 70.0, 90.0])"
+        "compute_shard('power', '0000', pts, 1.0, [20.0, 45.0, 70.0, 90.0])\n"
+        "arcmax.optimum('power', n=2.0, p=0.5)"
     )
     assert not {m for m in loaded if m.split(".")[0] == "scipy"}, "scipy loaded"
-    # The linear model's closed form needs Lambert W: it loads scipy.special on first use.
-    loaded = _loaded(
-        "from arcmax.study import make_point\n"
-        "from arcmax.data.compute import compute_shard\n"
-        "compute_shard('linear', '0000', [make_point('linear', 0.5, 1.0, None)], 1.0, [20.0])"
-    )
-    assert "scipy.special" in loaded
 
 
 def test_findings_load_no_optimizer() -> None:

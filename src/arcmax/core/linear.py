@@ -82,6 +82,35 @@ def _h2(x: np.ndarray) -> np.ndarray:
     return np.where(small, series, (xl - np.log1p(xl)) / (xl * xl))
 
 
+#: Halley steps of :func:`_lambert_w0`; cubic convergence from its starting values.
+HALLEY_STEPS = 4
+
+
+def _lambert_w0(z: np.ndarray) -> np.ndarray:
+    """The principal branch ``W_0(z)`` of Lambert's W, ``w e^w = z``, for ``-1/e <= z <= 0``.
+
+    Started from the branch-point series ``-1 + p - p^2/3 + 11 p^3/72``,
+    ``p = sqrt(2 (1 + e z))``, below ``z = -1/4`` and from ``z - z^2 + 3 z^3/2`` above, then
+    :data:`HALLEY_STEPS` Halley steps.  Against 40-digit mpmath the relative error is at
+    most 9e-15 for ``z = -a e^{-a}``, ``a`` from 1.01 to 1e6 (the largest next to the branch
+    point, where ``W_0`` itself is ill-conditioned; ``tests/test_accuracy.py``), and 0 where
+    ``z`` underflows to 0 (``a`` above about 745).  Only the first guess of
+    :func:`flight_time`, which Newton's method polishes; written here so that the engine
+    needs no ``scipy.special``, which costs each pipeline job 0.2-0.3 s to import.
+    """
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        p = np.sqrt(np.maximum(2.0 * (1.0 + np.e * z), 0.0))
+        branch = -1.0 + p * (1.0 + p * (-1.0 / 3.0 + p * (11.0 / 72.0)))
+        w = np.where(z < -0.25, branch, z * (1.0 - z * (1.0 - 1.5 * z)))
+        for _ in range(HALLEY_STEPS):
+            ew = np.exp(w)
+            f = w * ew - z
+            w1 = w + 1.0
+            step = f / (ew * w1 - (w + 2.0) * f / (2.0 * w1))
+            w = np.where(w1 > 0.0, w - step, w)
+    return w
+
+
 def flight_time(s: np.ndarray, beta: float) -> np.ndarray:
     """Dimensionless flight time under linear drag (``v0 = g = 1``).
 
@@ -96,16 +125,12 @@ def flight_time(s: np.ndarray, beta: float) -> np.ndarray:
     -------
     numpy.ndarray
         ``T`` in units of ``v0/g``: ``u = beta T`` solves ``u q(u) = beta s / (1 + beta s)``,
-        started from Lambert W and polished by Newton to a relative error of a few ulps.
+        started from Lambert W (:func:`_lambert_w0`) and polished by Newton to a relative
+        error of a few ulps.
     """
-    # Imported here, not at the top: scipy.special costs about 0.2 s to import, which every
-    # pipeline job that loads the engine (a power-law shard, the maxima and fit jobs) would
-    # otherwise pay without ever calling it.
-    from scipy.special import lambertw
-
     a = 1.0 + beta * s
     target = beta * s / a
-    guess = np.real(a + lambertw(-a * np.exp(-a), 0))
+    guess = a + _lambert_w0(-a * np.exp(-a))
     # Near the branch point, the two-term series of u q(u) = r is the better guess.
     series = 1.5 * (1.0 - np.sqrt(np.maximum(1.0 - 8.0 * target / 3.0, 0.0)))
     u = np.where(beta * s < 1e-2, series, guess)

@@ -108,18 +108,24 @@ def test_linear_flight_time_is_the_lambert_root():
 
 
 def test_lambert_w0_against_mpmath():
-    """The engine's own W_0 (no scipy.special) at z = -a e^{-a}, a from 1.01 to 1e6."""
+    """The engine's own W_0 (no scipy.special) against 40-digit mpmath at the same z: within
+    the conditioning of W_0, eps / |1 + W|, which grows towards the branch point -1/e; at
+    z = -a e^{-a} (the flight time's), a from 1.01 to 1e6, and within 1e-16 to 0.1 of -1/e."""
     from arcmax.core.linear import _lambert_w0
 
-    a = 1.0 + np.geomspace(1e-2, 1e6, 400)
-    z = -a * np.exp(-a)
+    eps = np.finfo(float).eps
+    a = 1.0 + np.geomspace(1e-2, 1e6, 4000)
+    z = np.concatenate([-a * np.exp(-a), -np.exp(-1.0) + np.geomspace(1e-16, 0.1, 400)])
     w = _lambert_w0(z)
     with mp.workdps(40):
         ref = np.array([float(mp.lambertw(mp.mpf(float(x)))) for x in z])
     zero = ref == 0.0  # z underflowed
-    assert zero.sum() > 100 and (w[zero] == 0.0).all()
-    err = np.max(np.abs(w[~zero] / ref[~zero] - 1.0))
-    assert err < 1e-14, f"{err:.2e}"
+    assert zero.sum() > 1000 and (w[zero] == 0.0).all()
+    err = np.abs(w[~zero] / ref[~zero] - 1.0)
+    worst = np.max(err / (eps / np.abs(1.0 + ref[~zero]) + eps))
+    assert worst < 1.0, f"{worst:.2f} of the bound"
+    flight = (np.arange(z.size) < a.size)[~zero]  # the flight time's z
+    assert np.max(err[flight]) < 2e-14
 
 
 def test_linear_flight_time_to_rounding():

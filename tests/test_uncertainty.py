@@ -58,6 +58,26 @@ def test_uncertainty_bounds_the_error(model, p, beta):
     assert uncertainty < 1e-8  # still far inside the promised 1e-5 degrees
 
 
+@pytest.mark.parametrize(
+    "beta",
+    [
+        *(0.10281614160178916, 0.10594657486086298, 0.10894041227537872, 0.1181320694317332),
+        *(0.29999999999999993, 0.3, 0.31, 0.35),
+    ],
+)
+def test_linear_drag_where_its_closed_form_starts(beta):
+    """Linear drag's closed-form arc length cancels as 1/beta^2 at small beta: used from
+    beta = 0.1 on, its noise put these optima (found by a review) 1.06 to 1.45 times their
+    reported uncertainty off; from 0.3 on (``core.linear.BETA_MIN``) it stays inside it.
+    The reference is the root of dL/dtheta from the closed-form velocity, in 30-digit
+    mpmath."""
+    best = optima("linear", n=[beta], v0=1.0)
+    theta = float(best["theta_max_deg"][0])
+    uncertainty = float(best["theta_max_uncertainty_deg"][0])
+    exact = mp_linear_theta_max_deg(beta, math.radians(theta))
+    assert abs(theta - exact) <= 0.5 * uncertainty, (theta - exact, uncertainty)
+
+
 @pytest.mark.parametrize("beta", [4.5, 6.0, 7.5, 9.0, 10.5, 12.0, 14.0, 16.0, 18.0, 20.0, 24.0])
 def test_near_the_vertical_the_optimum_holds_its_accuracy(beta):
     """Where theta* is 83-89.999 degrees, L goes as delta^2 ln delta in the distance delta

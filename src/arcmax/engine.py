@@ -11,7 +11,7 @@ model      method
 vacuum     closed forms (:mod:`arcmax.core.vacuum`)
 linear     closed forms with a Lambert-W flight time (:mod:`arcmax.core.linear`);
            hodograph quadrature where the closed-form arc length cancels
-           (``beta < 0.1`` or ``theta < 1 deg``)
+           (``beta < 0.3`` or ``theta < 1 deg``)
 quadratic  hodograph quadrature with the closed-form speed (:mod:`arcmax.core.hodograph`)
 power      hodograph quadrature, nested quadrature for the speed
 ========== ===================================================================

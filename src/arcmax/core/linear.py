@@ -43,8 +43,14 @@ import numpy as np
 
 from arcmax.core.flight import Flight
 
-#: Where the closed-form arc length keeps 1e-12: beta >= BETA_MIN and theta >= THETA_MIN.
-BETA_MIN = 0.1
+#: Where the closed-form arc length is used: beta >= BETA_MIN and theta >= THETA_MIN.  It
+#: keeps 1e-12 from beta = 0.1 on, but its rounding noise between nearby angles grows as
+#: 1/beta^2 and must stay inside the optimiser's bound on it
+#: (:data:`arcmax.core.optimize.OBJECTIVES`, 128 ulps).  Used from 0.1 on, it put optima
+#: just above 0.1 up to 1.45 times their reported uncertainty off (against 30-digit mpmath,
+#: ``tests/test_uncertainty.py``); against the hodograph quadrature, up to 0.44 times at
+#: 0.2-0.3 and 0.22 times from 0.3 on (1,500 drag numbers from 0.1 to 3).
+BETA_MIN = 0.3
 THETA_MIN = np.radians(1.0)
 #: Newton polish steps for the flight time; quadratic from the Lambert W guess.
 NEWTON_STEPS = 6
@@ -91,10 +97,12 @@ def _lambert_w0(z: np.ndarray) -> np.ndarray:
 
     Started from the branch-point series ``-1 + p - p^2/3 + 11 p^3/72``,
     ``p = sqrt(2 (1 + e z))``, below ``z = -1/4`` and from ``z - z^2 + 3 z^3/2`` above, then
-    :data:`HALLEY_STEPS` Halley steps.  Against 40-digit mpmath the relative error is at
-    most 9e-15 for ``z = -a e^{-a}``, ``a`` from 1.01 to 1e6 (the largest next to the branch
-    point, where ``W_0`` itself is ill-conditioned; ``tests/test_accuracy.py``), and 0 where
-    ``z`` underflows to 0 (``a`` above about 745).  Only the first guess of
+    :data:`HALLEY_STEPS` Halley steps.  Against 40-digit mpmath at the same ``z`` the
+    relative error is within ``0.7 eps / |1 + W|``, the conditioning of ``W_0`` next to its
+    branch point (``tests/test_accuracy.py``): at most 5e-16 from ``z = -1/e + 0.01`` on,
+    1.2e-14 for ``z = -a e^{-a}`` with ``a`` from 1.01 to 1e6, 4e-9 within 1e-16 of the
+    branch point (as ``scipy.special.lambertw``); 0 where ``z`` underflows to 0 (``a`` above
+    about 745).  Only the first guess of
     :func:`flight_time`, which Newton's method polishes; written here so that the engine
     needs no ``scipy.special``, which costs each pipeline job 0.2-0.3 s to import.
     """

@@ -331,18 +331,21 @@ def _bracket_table(objective: Objective, index: np.ndarray, grid: np.ndarray) ->
     """The objective of each point of ``index`` on the angles of ``grid`` that can hold its
     maximum, ``-inf`` on the others; 2-D, as :func:`_table` but for fewer values.
 
-    ``F`` is unimodal, so the argmax of its values on the whole grid lies strictly between
-    the two neighbours of the best of every :data:`_COARSE_STRIDE`-th grid angle (and the
-    last, 90 degrees).  The second pass evaluates the :data:`_WINDOW` grid angles from two
-    before the lower neighbour on: they hold that argmax and the two angles on each side of
-    it that :func:`_vertex_estimate` takes, with one to spare on each side for values that
-    differ in their last bits between the passes.  The argmax, and so the bracket, is the
-    whole grid's (``tests/test_optimum_batched.py`` checks every cell of both grids), except
-    where two grid values tie to their last bit, which the engine may round differently in
-    batches of other sizes: near the vertical under strong drag, 89.999 against 90 degrees,
-    a review found 14 single-point optima of 324 near such ties moved, each within its
-    uncertainty (up to 4.2e-5 degrees, 0.56 of it).  44 values a point instead of 185 (arc
-    length), 45 instead of 192 (range).
+    ``F`` is unimodal, so the argmax of its values on the whole grid lies strictly between the
+    two neighbours of the best of every :data:`_COARSE_STRIDE`-th grid angle (and the last, 90
+    degrees).  The second pass evaluates the :data:`_WINDOW` grid angles from two before the
+    lower neighbour on, up to the one after the upper neighbour: they hold that argmax,
+    strictly between the neighbours, and the two angles on each side of it that
+    :func:`_vertex_estimate` takes, and the neighbours themselves, should the second pass's
+    values (which may differ in their last bits from the first's) put the argmax there (a
+    missing value round it then only sends the point to the grid bracket of
+    :func:`_grid_bracket`).  The argmax, and so the bracket, is the whole grid's
+    (``tests/test_optimum_batched.py`` checks every cell of both grids), except where two grid
+    values tie to their last bit, which the engine may round differently in batches of other
+    sizes: near the vertical under strong drag, 89.999 against 90 degrees, a review found 14
+    single-point optima of 324 near such ties moved, each within its uncertainty (up to 4.2e-5
+    degrees, 0.56 of it).  44 values a point instead of 185 (arc length), 45 instead of 192
+    (range).
     """
     size = grid.size
     if size < 2 * _WINDOW:

@@ -184,3 +184,18 @@ def test_the_two_pass_bracket_on_every_cell_of_the_grid(kind):
     assert (np.argmax(two, axis=1) == k).all()
     near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
     assert (np.take_along_axis(two, near, axis=1) == np.take_along_axis(full, near, axis=1)).all()
+
+
+def test_a_maximum_flatter_than_its_curvature_resolves_has_a_bounded_uncertainty():
+    """p = 0.25 by beta = 1.45, theta* 7e-4 degrees below the vertical: single-point optima
+    whose second difference came out not negative (noise) were reported with an unbounded
+    uncertainty (found by a new user).  It is now the flat width, as for a maximum of the
+    near-vertical branch, and each angle lies within it of the same point in a batch."""
+    betas = [1.4500000000000002, 1.450000001, 1.4501, 1.44933, 1.44987, 1.45067, 1.45094]
+    batch = arcmax.optima("power", n=betas, v0=1.0, p=0.25)
+    for i, beta in enumerate(betas):
+        one = arcmax.optimum("power", n=beta, p=0.25)
+        u = float(one["theta_max_uncertainty_deg"])
+        assert 1e-7 <= u < 1e-3, (beta, u)
+        apart = abs(float(one["theta_max_deg"]) - batch["theta_max_deg"][i])
+        assert apart <= max(u, batch["theta_max_uncertainty_deg"][i]), (beta, apart, u)

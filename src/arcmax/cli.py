@@ -2,8 +2,8 @@
 
 Bad arguments exit with status 2 and a one-line message on stderr, never a traceback; a
 numerical failure exits with status 1; an archive that fails verification exits with status 1
-and one line per problem.  ``--json`` prints strict JSON: a non-finite number (an unbounded
-``theta_max_uncertainty_deg``) is ``null``.
+and one line per problem.  ``--json`` prints strict JSON: a non-finite number, should one
+occur, is ``null``.
 """
 
 from __future__ import annotations
@@ -38,9 +38,11 @@ Status: 0 success, 1 failed verification or numerical failure, 2 bad arguments.
 """
 
 OPTIMUM_EPILOG = """\
-The maximising angle theta* is the root of dL/dtheta = 0 (accurate to 1e-5 degrees; the
-reported theta_max_uncertainty_deg is the spread of angles that double precision cannot tell
-apart from the maximum), with the flight at that angle.
+The maximising angle theta* is the root of dL/dtheta = 0, with the flight at that angle.
+It is accurate to 1e-5 degrees, or to the reported theta_max_uncertainty_deg where that is
+larger: within a few hundredths of a degree of the vertical, where the maximum is flatter
+than double precision resolves, it is the spread of angles that cannot be told apart from
+it (typically 1e-9 degrees; up to a few 1e-3 at p = 0.25).
 
 examples:
   arcmax optimum --model linear --n 1 --v0 1          # the paper's 60.2995 degrees
@@ -233,7 +235,9 @@ def build_parser() -> argparse.ArgumentParser:
         default="arc_length",
         help="what the angle maximises (default arc_length)",
     )
-    opt.add_argument("--json", action="store_true", help="print one JSON object (null: unbounded)")
+    opt.add_argument(
+        "--json", action="store_true", help="print one JSON object (null: not finite)"
+    )
     swp = command(
         "sweep",
         help="arc length, flight time, range, ... over launch angles",

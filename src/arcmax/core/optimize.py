@@ -54,6 +54,9 @@ Method
    ``beta`` 4.5-24, against the root of ``dL/dtheta`` from its closed-form velocity) the
    step of a quarter of ``delta`` and no correction had left errors up to 5.8e-5 degrees
    against a reported 1.8e-8; now they are below 5e-7, inside the reported uncertainty.
+   Where the second difference is not negative (its noise, at a maximum flatter than
+   double precision resolves, next to the vertical) the uncertainty is the flat width of
+   step 4 instead: it had been unbounded.
 4. **Near the vertical** (arc length only).  ``L`` is even about the vertical, so 90 degrees is
    always stationary; under strong drag the maximum lies within 1e-3 degrees of it, or at it.
    Where the bracket's argmax is 90 degrees, a grid in the distance from the vertical
@@ -310,6 +313,13 @@ def maximise(
         theta_star[idx], uncertainty[idx] = _polish(
             objective, idx, root, spec.step_fraction, spec.noise_ulps
         )
+        # Where the second difference does not resolve the curvature (a maximum flatter than
+        # double precision, next to the vertical) its uncertainty would be unbounded: the
+        # spread of angles that double precision cannot tell from the maximum bounds it, as
+        # for a maximum found by the near-vertical branch.
+        flat = idx[~np.isfinite(uncertainty[idx])]
+        if flat.size:
+            uncertainty[flat] = _flat_width_deg(objective, flat, theta_star[flat])
     return theta_star, uncertainty
 
 

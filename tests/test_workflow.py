@@ -94,14 +94,16 @@ def test_every_rule_logged(small_run: Path) -> None:
     assert len(shard_logs) == len(MODELS)
     # A shard job logs its progress: points done out of points.
     assert all("1/1 points done" in path.read_text() for path in shard_logs)
-    # ... and Snakemake's benchmark records its peak memory.
-    bench = pd.read_csv(
-        logs / "sweep_shard" / "model=linear" / "shard-0000.benchmark.tsv", sep="\t"
-    )
-    # (Snakemake samples memory every few seconds: a job of a second may show only the
-    # wrapper's start, so the value itself is checked by the benchmark, not here.)
-    assert {"s", "max_rss", "max_vms"} <= set(bench.columns)
-    assert bench["s"].iloc[0] > 0 and bench["max_rss"].iloc[0] > 0
+    # ... and Snakemake's benchmark records every job's time and peak memory.  (It samples
+    # memory now and then: a shard job of a third of a second may show 0 MB, so the memory
+    # is checked on the run's longest job, of seconds, and its value by the benchmark.)
+    benches = [pd.read_csv(path, sep="\t") for path in sorted(logs.rglob("*.benchmark.tsv"))]
+    assert len(benches) == len(MODELS) + 6
+    for bench in benches:
+        assert {"s", "max_rss", "max_vms"} <= set(bench.columns)
+        assert bench["s"].iloc[0] > 0
+    longest = max(benches, key=lambda bench: bench["s"].iloc[0])
+    assert longest["s"].iloc[0] > 1 and longest["max_rss"].iloc[0] > 0
 
 
 def test_maxima_columns_and_paper_numbers(small_results: Path) -> None:

@@ -101,6 +101,9 @@ def test_angle_grid_includes_stop():
         (["sweep", "--model", "linear", "--angles", "1_0,20"], ["'1_0,20'", "degrees"]),
         (["sweep", "--model", "linear", "--angles", "1:2_0:1"], ["numbers", "'1:2_0:1'"]),
         (["optimum", "--model", "linear", "--n", "infinity"], ["n must be a finite"]),
+        # the model given as a word, where it is an option (argparse named only --model)
+        (["optimum", "linear", "--n", "0.2"], ["option", "arcmax optimum --model linear"]),
+        (["sweep", "power", "--p", "2"], ["arcmax sweep --model power"]),
     ],
 )
 def test_bad_arguments_exit_nonzero_with_one_line(args, words, capsys):

@@ -426,9 +426,24 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _positional_model(argv: Sequence[str]) -> str | None:
+    """The model of ``arcmax optimum linear ...``, given where ``--model linear`` belongs."""
+    if len(argv) >= 2 and argv[0] in ("optimum", "sweep") and argv[1] in MODELS:
+        if not any(a == "--model" or a.startswith("--model=") for a in argv):
+            return argv[1]
+    return None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``arcmax`` command; returns the exit status."""
-    args = build_parser().parse_args(argv)
+    given = list(sys.argv[1:] if argv is None else argv)
+    if (model := _positional_model(given)) is not None:
+        print(
+            f"arcmax: error: the model is an option: arcmax {given[0]} --model {model} ...",
+            file=sys.stderr,
+        )
+        return 2
+    args = build_parser().parse_args(given)
     try:
         return _run(args)
     except (ValueError, OSError) as err:

@@ -129,6 +129,20 @@ def test_optimum_is_the_batched_optimum_of_one_point():
         assert set(one) == set(batch)
 
 
+def _both_brackets(objective, size, grid):
+    """The whole grid's table and the two-pass one, asserting the same argmax ``k`` of every
+    point; returns both tables, ``k`` and the columns of the five values round it."""
+    from arcmax.core import optimize
+
+    index = np.arange(size)
+    full = optimize._table(objective, index, grid)
+    two = optimize._bracket_table(objective, index, grid)
+    k = np.argmax(full, axis=1)
+    assert (np.argmax(two, axis=1) == k).all()
+    near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
+    return full, two, k, near
+
+
 @pytest.mark.parametrize("kind", ["arc_length", "range"])
 def test_the_two_pass_bracket_finds_the_whole_grids_argmax(kind):
     """The built-in grid is searched on 44 or 45 values a point (every 8th angle, then a
@@ -145,12 +159,7 @@ def test_the_two_pass_bracket_finds_the_whole_grids_argmax(kind):
         return getattr(dimensionless_flights("power", p[index], beta[index], theta), kind)
 
     grid = optimize.OBJECTIVES[kind].grid
-    index = np.arange(beta.size)
-    full = optimize._table(objective, index, grid)
-    two = optimize._bracket_table(objective, index, grid)
-    k = np.argmax(full, axis=1)
-    assert (np.argmax(two, axis=1) == k).all()
-    near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
+    _, two, k, near = _both_brackets(objective, beta.size, grid)
     assert np.isfinite(np.take_along_axis(two, near, axis=1)).all()
     assert (np.isfinite(two).sum(axis=1) == optimize._WINDOW).all()
     # The maxima lie in the grid's dense ends (the vertical; the range's low angles) as well
@@ -177,12 +186,7 @@ def test_the_two_pass_bracket_on_every_cell_of_the_grid(kind):
         d = theta - top[index]
         return -np.where(d > 0, steep[index] * d, -d)
 
-    index = np.arange(top.size)
-    full = optimize._table(objective, index, grid)
-    two = optimize._bracket_table(objective, index, grid)
-    k = np.argmax(full, axis=1)
-    assert (np.argmax(two, axis=1) == k).all()
-    near = np.clip(k[:, None] + np.arange(-2, 3), 0, grid.size - 1)
+    full, two, _, near = _both_brackets(objective, top.size, grid)
     assert (np.take_along_axis(two, near, axis=1) == np.take_along_axis(full, near, axis=1)).all()
 
 

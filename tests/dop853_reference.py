@@ -10,13 +10,23 @@ integrates, in physical units,
     \\ddot{\\mathbf r} = -g\\,\\hat{\\mathbf y} - n\\,|\\mathbf v|^{p-1}\\mathbf v, \\qquad
     \\dot s = |\\mathbf v|,
 
-from ``r(0) = 0``, ``v(0) = v0 (cos theta, sin theta)`` with DOP853 until the landing event
-``y = 0`` (falling), and reads the apex from a second event ``v_y = 0``.
+from ``r(0) = 0``, ``v(0) = v0 (cos theta, sin theta)`` with DOP853, in two legs that meet at
+the apex.  Near the vertical the speed ``|v| = (v_x^2 + v_y^2)^(1/2)`` (the integrand of ``s``)
+bends sharply at the apex, where ``v_y`` changes sign, and in the vertical throw it has a kink
+(``|v_y|``); a step that straddles the apex fits a polynomial across that bend, and its error
+(up to 2e-9 relative in ``s`` at 90 degrees, quadratic drag) escapes the error control and
+depends on where the steps fall.  So no step straddles it: a first pass finds the apex time
+``t_a`` (the event ``v_y = 0``), the ascent is integrated again over exactly ``[0, t_a]``
+(the last step is cut to end there), and the descent starts from that state and ends at the
+landing event ``y = 0`` (falling).  Each leg's integrand is smooth on the leg.
 
 Accuracy: set by ``rtol``/``atol`` (default 1e-12 / 1e-14 relative to the flight's scales:
-``v0^2/g sin(theta)`` for lengths, ``sin^2`` for heights);
-the engine's tests measure agreement of order 1e-11 or better.  It is slow by design: a Python
-loop over angles with a Python right-hand side.
+``v0^2/g sin(theta)`` for lengths, ``sin^2`` for heights).  At 1e-13 / 1e-15, against the
+vertical throw's closed forms and 40-digit mpmath: 1e-14 at 90 degrees and a few 1e-13 at
+most angles; near the vertical under strong drag the long fall at terminal speed adds up to
+1.3e-10 (quadratic, ``beta = 408``, 89.99999 degrees), where the mpmath references
+(``mp_reference.py``) are the ones to compare with.  It is slow by design: a Python loop over
+angles with a Python right-hand side.
 """
 
 from __future__ import annotations
@@ -49,6 +59,7 @@ def _solve_one(medium: LaunchProblem, theta: float, rtol: float, atol: float) ->
     def apex(_t: float, y: np.ndarray) -> float:
         return y[3]
 
+    apex.terminal = True  # type: ignore[attr-defined]
     apex.direction = -1.0  # type: ignore[attr-defined]
 
     # Upper bound on the flight time: the vacuum's, plus a fall from the vacuum apex at the
@@ -62,20 +73,19 @@ def _solve_one(medium: LaunchProblem, theta: float, rtol: float, atol: float) ->
     # ~ sin^2 theta) is resolved as well as a steep one.
     s = max(np.sin(theta), 1e-300)
     scale = np.array([L * s, L * s * s, v0, v0 * s, L * s])
-    sol = solve_ivp(
-        rhs,
-        (0.0, t_max),
-        y0,
-        method="DOP853",
-        rtol=rtol,
-        atol=atol * scale,
-        events=(land, apex),
-    )
-    if sol.status != 1 or len(sol.t_events[0]) == 0:  # pragma: no cover - defensive
-        raise RuntimeError(f"reference solver did not land at theta={theta!r}: {sol.message}")
-    state = sol.y_events[0][0]
-    t_flight = sol.t_events[0][0]
-    h = sol.y_events[1][0][1] if len(sol.t_events[1]) else 0.0
+    options = {"method": "DOP853", "rtol": rtol, "atol": atol * scale}
+    first = solve_ivp(rhs, (0.0, t_max), y0, events=apex, **options)
+    if first.status != 1 or len(first.t_events[0]) == 0:  # pragma: no cover - defensive
+        raise RuntimeError(f"reference solver found no apex at theta={theta!r}: {first.message}")
+    t_apex = first.t_events[0][0]
+    up = solve_ivp(rhs, (0.0, t_apex), y0, **options)
+    top = up.y[:, -1]
+    down = solve_ivp(rhs, (t_apex, t_apex + t_max), top, events=land, **options)
+    if down.status != 1 or len(down.t_events[0]) == 0:  # pragma: no cover - defensive
+        raise RuntimeError(f"reference solver did not land at theta={theta!r}: {down.message}")
+    state = down.y_events[0][0]
+    t_flight = down.t_events[0][0]
+    h = top[1]
     vx, vy = state[2], state[3]
     return (
         state[4],

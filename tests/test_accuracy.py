@@ -84,6 +84,23 @@ def test_against_dop853_reference(model, n, p):
         assert err.max() < 2e-11, f"{key}: {err.max():.2e} at {np.argmax(err)}"
 
 
+@pytest.mark.parametrize("n", [0.05, 1.0, 30.0, 1000.0])
+@pytest.mark.parametrize("model", ["linear", "quadratic"])
+def test_dop853_reference_meets_the_vertical_throw_closed_form(model, n):
+    """Closed form: the oracle itself, at the vertical throw, where |v| = |v_y| has a kink at
+    the apex (a step across it puts the quadratic arc length 1e-8 off at n = 1).  Up and
+    down cover the apex height H each: 2H = ln(1 + n v0^2/g)/n (quadratic), and
+    2 (v0/n - g/n^2 ln(1 + n v0/g)) (linear)."""
+    v0, g = 2.0, 9.81
+    ref = reference_sweep(model, np.array([np.pi / 2]), n=n, v0=v0, g=g, rtol=1e-13, atol=1e-15)
+    if model == "quadratic":
+        height = np.log1p(n * v0**2 / g) / (2 * n)
+    else:
+        height = v0 / n - g / n**2 * np.log1p(n * v0 / g)
+    assert ref["max_height"][0] == pytest.approx(height, rel=1e-12)
+    assert ref["arc_length"][0] == pytest.approx(2 * height, rel=1e-12)
+
+
 def test_linear_closed_form_against_quadrature_where_both_apply():
     # Two formulations of linear drag: the Lambert-W/elementary closed forms and the p = 1
     # hodograph quadrature, over the region where the engine uses the closed form.

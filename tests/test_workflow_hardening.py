@@ -140,24 +140,47 @@ def finished_copy(tmp_path: Path, small_run: Path) -> Path:
     return project
 
 
-def _dry_run(project: Path, config: str = SMALL_CONFIG) -> subprocess.CompletedProcess[str]:
-    done = run_snakemake(project, "-n", "--cores", "2", "all", "archive", configfile=config)
+def _dry_run(
+    project: Path, config: str = SMALL_CONFIG, *extra: str
+) -> subprocess.CompletedProcess[str]:
+    done = run_snakemake(
+        project, "-n", "--cores", "2", "all", "archive", *extra, configfile=config
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     return done
 
 
 def _write_config(project: Path, change: dict) -> str:
+    """Edit the study file in place, as its user would (another file under the same study
+    name would be another study, refused: tests/test_study_ownership.py)."""
     config = yaml.safe_load((project / SMALL_CONFIG).read_text())
     for key, value in change.items():
         config[key].update(value) if isinstance(value, dict) else config.__setitem__(key, value)
-    (project / "changed.yaml").write_text(yaml.safe_dump(config))
-    return "changed.yaml"
+    (project / SMALL_CONFIG).write_text(yaml.safe_dump(config))
+    return SMALL_CONFIG
 
 
 def test_nothing_to_do_does_nothing(finished_copy: Path) -> None:
     done = _dry_run(finished_copy)
     assert "Nothing to be done" in done.stdout + done.stderr
     assert job_counts(done.stdout + done.stderr) == {}
+
+
+def test_a_stray_file_is_removed_when_nothing_else_is_to_do(finished_copy: Path) -> None:
+    """A 0-byte file put into sweeps/ broke pandas.read_parquet of the folder, and a run with
+    nothing to do left it there (Snakemake runs no onsuccess hook then): the stale-output
+    rule removes it, and the next run has nothing to do."""
+    sweeps = finished_copy / "results" / "small" / "sweeps"
+    (sweeps / "extra.parquet").write_bytes(b"")
+    counts = job_counts(_dry_run(finished_copy).stdout)
+    assert counts == {"remove_stale_outputs": 1, "all": 1}, counts
+    done = run_snakemake(finished_copy, "--cores", "2", configfile=SMALL_CONFIG)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert not (sweeps / "extra.parquet").exists()
+    assert "arcmax: removed 1 stale file(s) of results/small" in done.stderr
+    assert len(pd.read_parquet(sweeps)) > 0
+    done = _dry_run(finished_copy)
+    assert "Nothing to be done" in done.stdout + done.stderr
 
 
 def test_changing_one_grid_value_reruns_only_its_jobs(finished_copy: Path) -> None:
@@ -307,7 +330,8 @@ def test_shard_layout_and_jobs(shards_run: Path) -> None:
 def test_one_grid_value_reruns_only_the_shards_that_hold_it(shards_run: Path, n) -> None:
     """The rerun shards are exactly those whose points changed; the others stay."""
     config = _change_shards_config(shards_run, n)
-    done = _dry_run(shards_run, config)
+    # Another study file under the same name: a dry run of it must be told to overwrite.
+    done = _dry_run(shards_run, config, "--config", "overwrite=true")
     old = _study(shards_run, SHARDS_CONFIG).shards
     new = _study(shards_run, config).shards
     changed = {key for key, pts in new.items() if old.get(key) != pts}
@@ -348,8 +372,8 @@ def test_shrunk_grid_leaves_no_stale_outputs(shards_copy: Path) -> None:
     config = yaml.safe_load((shards_copy / SHARDS_CONFIG).read_text())
     config["grid"]["model"] = ["vacuum", "linear"]
     config["angles"]["stop"] = 60.0
-    (shards_copy / "shrunk.yaml").write_text(yaml.safe_dump(config))
-    done = run_snakemake(shards_copy, "--cores", "2", configfile="shrunk.yaml")
+    (shards_copy / SHARDS_CONFIG).write_text(yaml.safe_dump(config))  # edited in place
+    done = run_snakemake(shards_copy, "--cores", "2", configfile=SHARDS_CONFIG)
     assert done.returncode == 0, done.stderr[-3000:]
     root = shards_copy / "results" / "shards"
     sweeps = pd.read_parquet(root / "sweeps")
@@ -359,12 +383,13 @@ def test_shrunk_grid_leaves_no_stale_outputs(shards_copy: Path) -> None:
     assert not (root / "optima" / "model=quadratic").exists()
     figures = {p.stem for p in (root / "figures").iterdir()}
     assert "fig6_arc_length_quadratic" not in figures and "fig5_arc_length_linear" in figures
-    log = (shards_copy / "logs" / "shards" / "stale_outputs.log").read_text()
+    records = (shards_copy / "logs" / "shards" / "stale_outputs").glob("*.txt")
+    log = "".join(record.read_text() for record in records)
     assert "results/shards/sweeps/model=quadratic/shard-0000.parquet" in log
     assert "results/shards/figures/fig3_trajectories_quadratic.png" in log
     assert "stale" in done.stderr
     # Exactly the current grid remains.
-    study = _study(shards_copy, "shrunk.yaml")
+    study = _study(shards_copy, SHARDS_CONFIG)
     on_disk = {p.as_posix() for p in root.rglob("*.parquet") if "sweeps" in p.parts}
     assert on_disk == {(shards_copy / study.sweep_path(k)).as_posix() for k in study.shards}
 

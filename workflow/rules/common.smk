@@ -4,13 +4,17 @@ import gc
 import os
 import sys
 
+from arcmax.data.stale import stale_key, stale_outputs
 from arcmax.models import MODEL_PATTERN
 from arcmax.study import (
     ConfigError,
+    interpreter_path_problem,
     load_study,
     replace_grid,
+    require_own_name,
     resolved_config,
     study_summary,
+    take_overwrite,
     yaml_syntax_error,
 )
 
@@ -31,24 +35,91 @@ def _load_study():
     # Snakemake has parsed the study files, keeping the last of a key given twice; refuse that
     # (config/config.yaml is checked by the Snakefile, before Snakemake reads it).  Once, in
     # the main process: its jobs run what it has checked.
+    if main and (problem := interpreter_path_problem(sys.executable)):
+        sys.exit(f"arcmax: {problem}")
     for path in (workflow.overwrite_configfiles or ()) if main else ():
         if problem := yaml_syntax_error(os.path.relpath(path)):
             sys.exit(f"arcmax: config error: {problem}")
+    overlay = workflow.config_settings.overwrite_config
     try:
-        inherited = replace_grid(config, workflow.config_settings.overwrite_config)
+        overwrite = take_overwrite(config)
+        inherited = replace_grid(config, overlay)
         study = load_study(
             config,
             schema=workflow.source_path("../schemas/config.schema.yaml"),
             sheet_schema=workflow.source_path("../schemas/grid_sheet.schema.yaml"),
             warn=warn,
         )
+        # After the checks of its values: a study file's first error is its own.
+        require_own_name(overlay, config.get("study"))
     except ConfigError as err:
         sys.exit(f"arcmax: config error: {err}")
     if main:
-        files = workflow.overwrite_configfiles or workflow.configfiles
-        sources = [os.path.relpath(f) for f in files]
+        sources = [os.path.relpath(f) for f in _study_files()]
         print(f"arcmax: {study_summary(study, inherited, sources)}", file=sys.stderr)
+        _refuse_another_studys_folder(study, overwrite)
+        _refuse_another_studys_targets(study)
     return study
+
+
+def _study_files():
+    """The config files of this run: the study files given, else config/config.yaml."""
+    return workflow.overwrite_configfiles or workflow.configfiles
+
+
+def _data_problems(study, foreign_only=False):
+    """Where the Parquet files of the study's folder disagree with its config, one line
+    each naming the file; with foreign_only, only the signs of another grid
+    (arcmax.data.consistency)."""
+    from pathlib import Path
+
+    from arcmax import __version__
+    from arcmax.data.consistency import StudyConsistency
+
+    root = Path(study.root)
+    check = StudyConsistency(resolved_config(study), __version__)
+    for path in sorted(root.rglob("*.parquet")):
+        name = path.relative_to(root).as_posix()
+        if check.wants(name):
+            check.add(name, path)
+    return check.problems(foreign_only)
+
+
+def _refuse_another_studys_targets(study):
+    """Stop if a target or the --report file lies under another study's results/ folder:
+    this run would write this study's files there (arcmax.data.ownership)."""
+    from arcmax.data.ownership import command_line_paths, foreign_target, read_owner
+
+    found = foreign_target(command_line_paths(sys.argv), study.name)
+    if found is None:
+        return
+    target, other = found
+    files = read_owner(f"results/{other}") or [f"<the study file of {other!r}>"]
+    configs = " ".join(f"--configfile {f}" for f in files)
+    sys.exit(
+        f"arcmax: {target} belongs to study {other!r}, but this run's study is "
+        f"{study.name!r} ({', '.join(os.path.relpath(f) for f in _study_files())}): "
+        f"add {configs}, or name a path under {study.root}/."
+    )
+
+
+def _refuse_another_studys_folder(study, overwrite):
+    """Stop before any job if results/<study>/ holds another study's results: this run
+    would overwrite them, and its stale-output cleanup delete them (arcmax.data.ownership).
+    """
+    from arcmax.data.ownership import OVERWRITE_OPTION, owner_of, ownership_conflict
+
+    conflict = ownership_conflict(
+        study.root,
+        owner_of(_study_files()),
+        lambda: _data_problems(study, foreign_only=True),
+    )
+    if conflict and not overwrite:
+        sys.exit(
+            f"arcmax: refusing to write into {study.root}/: {conflict}. Give this study a "
+            f"name of its own (study: <name> in its study file), or add {OVERWRITE_OPTION} "
+            "to replace those results."
+        )
 
 
 # The grid's points and the tables below are millions of small objects at 10^6 points, all
@@ -65,20 +136,9 @@ def _refuse_touch_over_other_data():
     of another config that would bless data that disagree with this one (the default target
     would then report "Nothing to be done" over them).  Check the study's Parquet files
     against the config first, and refuse naming each file."""
-    from pathlib import Path
-
-    from arcmax import __version__
-    from arcmax.data.consistency import StudyConsistency
-
-    root = Path(f"results/{STUDY.name}")
-    if not root.is_dir():
+    if not os.path.isdir(RESULTS):
         return
-    check = StudyConsistency(resolved_config(STUDY), __version__)
-    for path in sorted(root.rglob("*.parquet")):
-        name = path.relative_to(root).as_posix()
-        if check.wants(name):
-            check.add(name, path)
-    problems = check.problems()
+    problems = _data_problems(STUDY)
     if problems:
         sys.exit(
             f"arcmax: refusing --touch: results/{STUDY.name} holds data that disagree with "
@@ -261,12 +321,50 @@ def get_final_targets():
         f"{RESULTS}/maxima.parquet",
         *STUDY.figure_paths(),
         *get_findings(),
+        f"logs/{STUDY.name}/stale_outputs/{STALE_KEY}.txt",  # rule remove_stale_outputs
     ]
 
 
 def current_outputs():
     """Every file the current grid puts under results/<study>/sweeps, optima and figures."""
     return {*SWEEPS, *OPTIMA, *STUDY.figure_paths()}
+
+
+def _claim_study_folder():
+    """Record this run's study files as the owner of results/<study>/ (checked at parse
+    time by _refuse_another_studys_folder): only a run of the same files cleans it."""
+    from arcmax.data.ownership import claim, owner_of
+
+    claim(RESULTS, owner_of(_study_files()))
+
+
+def _remove_stale(listed=None, record=None):
+    """Delete the files of the study folder that the current grid does not make (only the
+    listed ones, if given), and record them in logs/<study>/stale_outputs/<key>.txt: the
+    remove_stale_outputs rule's output (record), else a new record if any were removed.
+    """
+    from pathlib import Path
+
+    from arcmax.data.stale import remove_stale_outputs
+
+    removed = remove_stale_outputs(RESULTS, current_outputs(), listed)
+    folder = Path(f"logs/{STUDY.name}/stale_outputs")
+    folder.mkdir(parents=True, exist_ok=True)
+    # None is left: the rule's target of the next reading of the workflow is there already.
+    (folder / f"{stale_key([])}.txt").touch()
+    if record is None and not removed:
+        return
+    record = Path(record or folder / f"{stale_key(removed)}.txt")
+    record.write_text("".join(f"removed stale {path}\n" for path in removed))
+    for old in folder.glob("*.txt"):  # the records of earlier removals
+        if old.stem not in (record.stem, stale_key([])):
+            old.unlink()
+    if removed:
+        print(
+            f"arcmax: removed {len(removed)} stale file(s) of results/{STUDY.name} that the "
+            f"current grid does not produce (listed in {record})",
+            file=sys.stderr,
+        )
 
 
 def get_report_figures(rule):

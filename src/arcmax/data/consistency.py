@@ -87,8 +87,13 @@ class StudyConsistency:
         except Exception as err:  # any unreadable file is a reported problem
             self.read_errors.append(f"{name}: unreadable ({type(err).__name__}: {err})")
 
-    def problems(self) -> list[str]:
-        """Every disagreement between the files and the config, one line each."""
+    def problems(self, foreign_only: bool = False) -> list[str]:
+        """Every disagreement between the files and the config, one line each.
+
+        With ``foreign_only``, only the signs that the files were made by another grid: a
+        ``g`` or angle grid not the config's, points outside its grid, maxima rows of other
+        points; not the versions, missing points or row counts of the config's own grid.
+        """
         out = list(self.read_errors)
         config = self.config
         if config is None:
@@ -122,7 +127,9 @@ class StudyConsistency:
                 )
             if meta.get("table") != table or meta.get("model") != model:
                 wrong.append(f"holds table {meta.get('table')!r} of model {meta.get('model')!r}")
-            if self.version is not None and meta.get("version") != self.version:
+            if foreign_only:
+                pass
+            elif self.version is not None and meta.get("version") != self.version:
                 wrong.append(f"made by arcmax {meta.get('version')}, not {self.version}")
             versions.add(meta.get("version"))
             try:
@@ -136,7 +143,7 @@ class StudyConsistency:
             if meta.get("shard") != ident:
                 wrong.append(f"is named shard {ident} but holds shard {meta.get('shard')}")
             per_point = len(resolved["angles_deg"]) if table == "sweeps" else 1
-            rows = self.rows.get(name)
+            rows = None if foreign_only else self.rows.get(name)
             if rows is not None and rows != len(keys) * per_point:
                 wrong.append(
                     f"has {rows} rows where its {len(keys)} points make {len(keys) * per_point}"
@@ -149,12 +156,12 @@ class StudyConsistency:
                     wrong.append(f"holds {key} of another model")
             if wrong:
                 out.append(f"{name}: " + "; ".join(dict.fromkeys(wrong)))
-        if self.version is None and len(versions) > 1:
+        if self.version is None and len(versions) > 1 and not foreign_only:
             out.append(
                 f"shards were made by several arcmax versions: {sorted(map(str, versions))}"
             )
         for table, held in holders.items():
-            missing = sorted(grid - set(held))
+            missing = [] if foreign_only else sorted(grid - set(held))
             if missing:
                 out.append(
                     f"{table}/: no shard holds {len(missing)} point(s) of the config's grid, "
@@ -173,7 +180,11 @@ class StudyConsistency:
                     rows["model"], rows["n"], rows["v0"], rows["p"], strict=True
                 )
             ]
-            if set(keys) != grid or len(keys) != len(grid):
+            if (
+                (not set(keys) <= grid)
+                if foreign_only
+                else (set(keys) != grid or len(keys) != len(grid))
+            ):
                 out.append(
                     f"maxima.parquet: its {len(keys)} rows are not the config's "
                     f"{len(grid)} grid points"

@@ -9,26 +9,57 @@ from pathlib import Path
 GRID_FOLDERS = ("sweeps", "optima", "figures")
 
 
-def remove_stale_outputs(root: str | os.PathLike[str], keep: set[str]) -> list[str]:
-    """Delete every file under ``root``'s :data:`GRID_FOLDERS` that is not in ``keep``.
+def stale_outputs(root: str | os.PathLike[str], keep: set[str]) -> list[str]:
+    """Every file under ``root``'s :data:`GRID_FOLDERS` that is not in ``keep``, sorted.
 
-    Called after every successful run (``onsuccess`` in ``workflow/rules/stale.smk``), so the
-    folders people read (``pandas.read_parquet("results/<s>/sweeps")``) hold exactly the
-    current grid: shards of removed models or re-cut shards, files of the old one-folder-per-
-    point layout, figures of removed media, and leftovers of interrupted writes.  Empty folders
-    are removed too.  Returns the removed paths, sorted (``root``-prefixed like ``keep``).
+    Paths are ``root``-prefixed like ``keep``: shards of removed models or re-cut shards,
+    files of the old one-folder-per-point layout, figures of removed media, leftovers of
+    interrupted writes, and any file put there by hand.  Listing only: nothing is deleted.
     """
     root = Path(root)
     wanted = {os.path.normpath(path) for path in keep}
-    removed = []
+    found = []
+    for folder in GRID_FOLDERS:
+        base = root / folder
+        if base.is_dir():
+            found += [
+                path.as_posix()
+                for path in base.rglob("*")
+                if (path.is_file() or path.is_symlink()) and os.path.normpath(path) not in wanted
+            ]
+    return sorted(found)
+
+
+def stale_key(stale: list[str]) -> str:
+    """A short name for a list of stale files: ``none`` for none, else 16 hex digits of its
+    SHA-256 (the workflow's ``remove_stale_outputs`` rule names its output by it)."""
+    import hashlib
+
+    if not stale:
+        return "none"
+    return hashlib.sha256("\n".join(stale).encode()).hexdigest()[:16]
+
+
+def remove_stale_outputs(
+    root: str | os.PathLike[str], keep: set[str], listed: list[str] | None = None
+) -> list[str]:
+    """Delete the :func:`stale_outputs` of ``root`` (only those in ``listed``, if given).
+
+    Run by the workflow's ``remove_stale_outputs`` rule (``workflow/rules/stale.smk``), so the
+    folders people read (``pandas.read_parquet("results/<s>/sweeps")``) hold exactly the
+    current grid.  ``listed`` is what the workflow found when it read the study; a file is
+    deleted only if it is still not an output of the grid.  Empty folders are removed too.
+    Returns the removed paths, sorted.
+    """
+    root = Path(root)
+    stale = set(stale_outputs(root, keep))
+    removed = sorted(stale if listed is None else stale & set(listed))
+    for path in removed:
+        Path(path).unlink()
     for folder in GRID_FOLDERS:
         base = root / folder
         if not base.is_dir():
             continue
-        for path in sorted(base.rglob("*")):
-            if (path.is_file() or path.is_symlink()) and os.path.normpath(path) not in wanted:
-                path.unlink()
-                removed.append(path.as_posix())
         for path in sorted(base.rglob("*"), key=lambda q: len(q.parts), reverse=True):
             if path.is_dir() and not any(path.iterdir()):
                 path.rmdir()

@@ -32,7 +32,14 @@ from arcmax.study.canonical import (
     canonical_float,
     canonical_number,
 )
-from arcmax.study.config import GRID_KEYS, describe_schema_error, replace_grid, yaml_syntax_error
+from arcmax.study.config import (
+    GRID_KEYS,
+    describe_schema_error,
+    replace_grid,
+    require_own_name,
+    take_overwrite,
+    yaml_syntax_error,
+)
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS, SHEET_COLUMNS
 from arcmax.study.featured import MAX_FEATURED_EXPONENTS
@@ -48,7 +55,7 @@ from arcmax.study.grid import (
     shard_count,
     shard_points,
 )
-from arcmax.study.paths import check_path_lengths, study_paths
+from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
 from arcmax.study.summary import resolved_config, study_summary
 from arcmax.study.validate import load_study
 
@@ -73,16 +80,19 @@ __all__ = [
     "canonical_number",
     "check_path_lengths",
     "describe_schema_error",
+    "interpreter_path_problem",
     "load_study",
     "make_point",
     "point_key",
     "points_digest",
     "replace_grid",
+    "require_own_name",
     "resolved_config",
     "shard_count",
     "shard_points",
     "study_paths",
     "study_summary",
+    "take_overwrite",
     "trajectory_figure_stem",
     "yaml_syntax_error",
 ]

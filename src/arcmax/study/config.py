@@ -223,6 +223,15 @@ def yaml_syntax_error(path: str | Path) -> str | None:
     try:
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
+    except FileNotFoundError:
+        import os
+
+        return (
+            f"{path}: not found in the working directory {os.getcwd()}: config paths are "
+            "relative to the working directory (-d/--directory sets it); run from the "
+            "project folder, or copy its config/ folder there, and give a study's own file "
+            "with --configfile PATH"
+        )
     except OSError as err:
         return f"{path}: cannot be read ({err.strerror})"
     # Snakemake reads a config as JSON first, then as YAML: a JSON file (which may hold tabs,
@@ -287,6 +296,48 @@ def replace_grid(config: dict[str, Any], overlay: Mapping[str, Any]) -> list[str
         elif isinstance(value, Mapping) and isinstance(overlay[key], Mapping):
             inherited += [f"{key}.{sub}" for sub in value if sub not in overlay[key]]
     return inherited
+
+
+def require_own_name(overlay: Mapping[str, Any], default_name: str) -> None:
+    """Refuse a study file that gives its own grid but not its own ``study`` name.
+
+    Without a name of its own it would take the default study's (``default_name``, from
+    ``config/config.yaml``) and write its grid into that study's folder, whose stale-output
+    cleanup would then delete the default study's results.
+
+    Raises
+    ------
+    ConfigError
+        If ``overlay`` (the study files and ``--config``) gives ``grid`` or ``grid_sheet``
+        and no ``study``.
+    """
+    given = [key for key in GRID_KEYS if key in overlay]
+    if given and "study" not in overlay:
+        raise ConfigError(
+            f"study: a study file that gives its own {given[0]} must give its own study name "
+            f"(study: <name>); without one it would write into results/{default_name}/, "
+            f"the default study's folder"
+        )
+
+
+def take_overwrite(config: dict[str, Any]) -> bool:
+    """Remove ``overwrite`` from ``config`` and return it (False when not given).
+
+    ``--config overwrite=true`` lets a run replace the results of another study that has the
+    same name (:mod:`arcmax.data.ownership`).  It is an instruction to one run, not a setting
+    of the study: it is never validated as a config key, resolved or archived.
+
+    Raises
+    ------
+    ConfigError
+        If the value is not true or false.
+    """
+    value = config.pop("overwrite", False)
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, str) and value.strip().lower() in ("true", "false"):
+        return value.strip().lower() == "true"
+    raise ConfigError(f"overwrite = {value!r}: must be true or false")
 
 
 def _coerce_numbers(node: Any, schema: Mapping[str, Any]) -> Any:

@@ -96,3 +96,21 @@ def check_path_lengths(study: Study, base_dir: str | Path = ".") -> None:
                 f"{str(base)!r}, beyond the {path_max} a path may have; use a shorter study "
                 "name or a shallower folder"
             )
+
+
+def interpreter_path_problem(executable: str) -> str | None:
+    """Why Snakemake cannot run the workflow's scripts with ``executable``, or None.
+
+    Snakemake runs a ``script:`` job as ``<python> <script>`` through the shell with the
+    interpreter's path unquoted (snakemake/snakemake#2645, open for Snakemake 8 and 9), so a
+    path with white space in it fails every job with "No such file or directory" (rc 127).
+    Checked before any job runs.
+    """
+    if not any(ch.isspace() for ch in executable):
+        return None
+    return (
+        f"the Python interpreter's path has a space in it ({executable}): Snakemake runs "
+        "every script job through that path unquoted (snakemake/snakemake#2645), so each "
+        "would fail; move the clone to a path without spaces, or keep its environment "
+        "elsewhere: UV_PROJECT_ENVIRONMENT=/path/without/spaces uv run snakemake ..."
+    )

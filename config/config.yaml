@@ -7,7 +7,9 @@
 # path the study writes fits the file system (checked before any job runs).
 study: paper
 
-# Gravitational acceleration g, m/s^2 (> 0).  The paper sets v0 = g = 1.  Set it in a config
+# Gravitational acceleration g, m/s^2 (> 0): 9.81 for a study in SI units (n in 1/s or 1/m,
+# v0 in m/s; `arcmax drag` gives n for a ball in air).  The paper sets v0 = g = 1, its
+# dimensionless units, where n is the drag number beta.  Set it in a config
 # file: Snakemake's --config takes only keys of two characters or more ("--config g=9.81"
 # stops with "Config entry must start with a valid identifier").
 g: 1.0
@@ -28,6 +30,9 @@ g: 1.0
 # Give the drag either as n or as the drag number beta = n v0^p / g, which decides the
 # optimum: exactly one of the two.  With beta, each point gets n = beta g / v0^p:
 #   beta: {start: 1e-3, stop: 1e3, num: 61, scale: log}
+# Give an exponent study (several p) in beta: n's unit, m^(1-p) s^(p-2), changes with p, so
+# one n is another medium at each p and the map of Fig. 11 degenerates to a few diagonals
+# (a grid that crosses p with fixed n warns, unless v0 = 1 makes beta = n / g at every p).
 # beta must stay within arcmax.params.BETA_MAX (the engine's promised range).
 # At most 1,000,000 points; the study's size is printed before any job runs.
 #

@@ -4,8 +4,11 @@ The public API is :func:`sweep` (flight quantities over launch angles, a table) 
 :func:`sweep_arrays` (the same columns as NumPy arrays), :func:`optimum` (the maximising
 angle) and :func:`optima` (the same for many points at once), :func:`trajectory` (sampled
 paths for figures), :func:`weak_drag` (the optimum's expansion in a weak drag) and
-:func:`approx_theta_max` (a fitted formula for the optimum), with :data:`MODELS` (the drag
-models' names) and :data:`SWEEP_COLUMNS` (a sweep's columns).  They are imported on first
+:func:`approx_theta_max` (a fitted formula for the optimum),
+:func:`quadratic_drag_strength` (the drag strength ``n`` of a ball in air) with
+:data:`PROJECTILES` (example balls and their sources), with :data:`MODELS` (the drag
+models' names), :data:`SWEEP_COLUMNS` (a sweep's columns) and :class:`UnitsWarning` (a
+launch speed given without ``g``).  They are imported on first
 use, so that ``import arcmax.core`` or ``arcmax.io`` stays light for pipeline jobs; so is
 ``__version__``, read from the installed package's metadata (``importlib.metadata`` alone
 costs a pipeline job ~0.06 s to import).
@@ -22,6 +25,9 @@ _LAZY = {
     "optimum": "arcmax.api",
     "optima": "arcmax.api",
     "SWEEP_COLUMNS": "arcmax.api",
+    "UnitsWarning": "arcmax.api",
+    "quadratic_drag_strength": "arcmax.projectiles",
+    "PROJECTILES": "arcmax.projectiles",
     "trajectory": "arcmax.paths",
     "MODELS": "arcmax.params",
     "weak_drag": "arcmax.science.weak_drag",
@@ -29,19 +35,23 @@ _LAZY = {
 }
 
 if TYPE_CHECKING:  # pragma: no cover
-    from arcmax.api import SWEEP_COLUMNS, optima, optimum, sweep, sweep_arrays
+    from arcmax.api import SWEEP_COLUMNS, UnitsWarning, optima, optimum, sweep, sweep_arrays
     from arcmax.params import MODELS
     from arcmax.paths import trajectory
+    from arcmax.projectiles import PROJECTILES, quadratic_drag_strength
     from arcmax.science.approx import approx_theta_max
     from arcmax.science.weak_drag import weak_drag
 
 __all__ = [
     "MODELS",
+    "PROJECTILES",
     "SWEEP_COLUMNS",
+    "UnitsWarning",
     "__version__",
     "approx_theta_max",
     "optima",
     "optimum",
+    "quadratic_drag_strength",
     "sweep",
     "sweep_arrays",
     "trajectory",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -35,14 +36,39 @@ _PAIRS_PER_CALL = 1 << 16
 OBJECTIVES = ("arc_length", "range")
 
 
+class UnitsWarning(UserWarning):
+    """A launch speed was given without ``g``, so the result is for ``g = 1``.
+
+    Every function takes SI numbers or the dimensionless ones of the paper (``v0 = g = 1``
+    setting the scale, ``n`` then the drag number ``beta``), and cannot tell which a caller
+    means: a launch speed in m/s with ``g`` left at 1 is most likely a forgotten ``g``.  Give
+    ``g=9.81`` (m/s^2) for SI numbers, or ``g=1`` to say that the dimensionless problem is
+    meant; either silences it.
+    """
+
+
+def _gravity(g: ArrayLike | None, v0_given: bool, function: str) -> ArrayLike:
+    """``g``, or 1 when it is left out: with a :class:`UnitsWarning` if ``v0`` was given."""
+    if g is not None:
+        return g
+    if v0_given:
+        warnings.warn(
+            f"arcmax.{function}: g is not given, so g = 1 (dimensionless units: v0 = g = 1 "
+            "set the scale); for SI numbers pass g=9.81 (m/s^2), or g=1 to say so",
+            UnitsWarning,
+            stacklevel=3,
+        )
+    return 1.0
+
+
 def sweep(
     model: str,
     theta_rad: ArrayLike | None = None,
     *,
     theta_deg: ArrayLike | None = None,
     n: float = 0.0,
-    v0: float = 1.0,
-    g: float = 1.0,
+    v0: float | None = None,
+    g: float | None = None,
     p: float | None = None,
 ) -> pd.DataFrame:
     """Arc length and the other flight quantities at each launch angle.
@@ -60,11 +86,16 @@ def sweep(
         Launch angles, degrees, ``0 < theta <= 90``: give exactly one of ``theta_rad`` and
         ``theta_deg``.  The ``theta_deg`` column then holds exactly these values.
     n : float, default 0
-        Drag strength (>= 0; ignored for vacuum).
-    v0 : float, default 1
-        Launch speed, m/s (> 0).
-    g : float, default 1
-        Gravity, m/s^2 (> 0).
+        Drag strength (>= 0; ignored for vacuum): 1/s for linear drag, 1/m for quadratic,
+        ``m^(1-p) s^(p-2)`` in general (:func:`arcmax.quadratic_drag_strength` gives it
+        for a ball in air).
+    v0 : float, optional
+        Launch speed, m/s (> 0); 1 when left out.
+    g : float, optional
+        Gravity, m/s^2 (> 0): 9.81 for SI numbers at the Earth's surface.  Left out it is 1,
+        the dimensionless units of the paper (``v0 = g = 1`` set the scale and ``n`` is the
+        drag number ``beta``); a ``v0`` given without ``g`` then warns (:class:`UnitsWarning`),
+        since SI numbers with ``g = 1`` give another gravity's answer.
     p : float, optional
         Drag exponent for ``model="power"``, ``0.25 <= p <= 4`` (:data:`arcmax.params.P_RANGE`).
 
@@ -89,6 +120,7 @@ def sweep(
     """
     import pandas as pd  # here, so that sweep_arrays and optimum stay free of pandas
 
+    g = _gravity(g, v0 is not None, "sweep")
     return pd.DataFrame(sweep_arrays(model, theta_rad, theta_deg=theta_deg, n=n, v0=v0, g=g, p=p))
 
 
@@ -98,8 +130,8 @@ def sweep_arrays(
     *,
     theta_deg: ArrayLike | None = None,
     n: float = 0.0,
-    v0: float = 1.0,
-    g: float = 1.0,
+    v0: float | None = None,
+    g: float | None = None,
     p: float | None = None,
 ) -> dict[str, np.ndarray]:
     """The columns of :func:`sweep` as a dict of NumPy arrays, in :data:`SWEEP_COLUMNS` order.
@@ -107,7 +139,8 @@ def sweep_arrays(
     Same arguments, checks, units and accuracy as :func:`sweep`; for callers that need no
     DataFrame (pipeline jobs writing Parquet with pyarrow).
     """
-    medium = make_medium(model, n=n, v0=v0, g=g, p=p)
+    g = _gravity(g, v0 is not None, "sweep_arrays")
+    medium = make_medium(model, n=n, v0=1.0 if v0 is None else v0, g=g, p=p)
     theta, degrees = _angles(theta_rad, theta_deg)
     out = {"theta_rad": theta, "theta_deg": degrees, **evaluate(medium, theta)}
     return {name: out[name] for name in SWEEP_COLUMNS}
@@ -179,7 +212,7 @@ def optima(
     *,
     n: ArrayLike,
     v0: ArrayLike,
-    g: ArrayLike = 1.0,
+    g: ArrayLike | None = None,
     p: ArrayLike | None = None,
     objective: str = "arc_length",
     theta_rad: ArrayLike | None = None,
@@ -196,9 +229,12 @@ def optima(
     ----------
     model : {"vacuum", "linear", "quadratic", "power"}
         The drag law, as for :func:`sweep`.
-    n, v0, g : array_like
-        Drag strength, launch speed (m/s) and gravity (m/s^2), broadcast to one 1-D shape of
-        points; each point is checked as by :func:`sweep`.
+    n, v0 : array_like
+        Drag strength and launch speed (m/s), broadcast to one 1-D shape of points with
+        ``g``; each point is checked as by :func:`sweep`.
+    g : array_like, optional
+        Gravity, m/s^2: 9.81 for SI numbers.  Left out it is 1 (the dimensionless units of
+        the paper), with a :class:`UnitsWarning`, as for :func:`sweep`.
     p : float or array_like, optional
         Drag exponent for ``model="power"``: one for all points, or one per point (broadcast
         with ``n``, ``v0`` and ``g``; each checked with its point).  The results of a point do
@@ -242,6 +278,7 @@ def optima(
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}; got {objective!r}")
+    g = _gravity(g, True, "optima")
     media = _points(model, n, v0, g, p)
     size = len(media)
     first = media[0]
@@ -319,8 +356,8 @@ def optimum(
     model: str,
     *,
     n: float = 0.0,
-    v0: float = 1.0,
-    g: float = 1.0,
+    v0: float | None = None,
+    g: float | None = None,
     p: float | None = None,
     objective: str = "arc_length",
 ) -> dict[str, float | str]:
@@ -335,7 +372,8 @@ def optimum(
     Parameters
     ----------
     model, n, v0, g, p
-        As for :func:`sweep`.
+        As for :func:`sweep`: ``g = 9.81`` for SI numbers; left out, ``g = 1`` (the paper's
+        dimensionless units), with a :class:`UnitsWarning` if ``v0`` is given.
     objective : {"arc_length", "range"}, default "arc_length"
         What to maximise.
 
@@ -367,6 +405,8 @@ def optimum(
     beyond, where the range flattens (it tends to ``1/beta`` whatever the angle), within its
     reported uncertainty (below 1e-6 degrees at ``beta = 1e6``).
     """
+    g = _gravity(g, v0 is not None, "optimum")
+    v0 = 1.0 if v0 is None else v0
     make_medium(model, n=n, v0=v0, g=g, p=p)  # errors as for one point, without an index
     out = optima(model, n=n, v0=v0, g=g, p=p, objective=objective)
     return {

@@ -1,4 +1,4 @@
-"""Command line: ``arcmax optimum``, ``arcmax sweep`` and ``arcmax verify``.
+"""Command line: ``arcmax optimum``, ``arcmax sweep``, ``arcmax drag`` and ``arcmax verify``.
 
 Bad arguments exit with status 2 and a one-line message on stderr, never a traceback; a
 numerical failure exits with status 1; an archive that fails verification exits with status 1
@@ -23,13 +23,17 @@ DESCRIPTION = """\
 arcmax: the launch angle that maximises a projectile's arc length, in vacuum and in media
 with drag F/m = -n |v|^(p-1) v. Everything depends on the drag number beta = n v0^p / g.
 Angles are in degrees; v0 in m/s, g in m/s^2, n in SI units (1/s for linear, 1/m for
-quadratic drag)."""
+quadratic drag). g is 1 unless --g is given: the paper's dimensionless units, where v0 = g = 1
+set the scale and n is beta. For SI numbers give --g 9.81; a --v0 or --n without --g prints
+a one-line notice on stderr saying that g = 1 was used."""
 
 EPILOG = """\
 examples:
-  arcmax optimum --model linear --n 1 --v0 1
-  arcmax optimum --model power --n 1 --v0 1 --p 1.5 --json
+  arcmax optimum --model linear --n 1 --v0 1 --g 1
+  arcmax optimum --projectile baseball --v0 40 --g 9.81
+  arcmax optimum --model power --n 1 --v0 1 --g 1 --p 1.5 --json
   arcmax sweep --model quadratic --n 0.01 --v0 20 --g 9.81 --angles 5:85:5
+  arcmax drag --projectile ping_pong_ball
   arcmax sweep --model linear --n 1 --angles 30,45,60 -o /tmp/sweep.csv
   arcmax verify results/paper.tar.gz
 
@@ -44,8 +48,14 @@ larger: within a few hundredths of a degree of the vertical, where the maximum i
 than double precision resolves, it is the spread of angles that cannot be told apart from
 it (typically 1e-9 degrees; up to a few 1e-3 at p = 0.25).
 
+Units: SI (--g 9.81) or the paper's dimensionless ones (v0 = g = 1, n = beta), which are
+used when --g is left out, with a notice on stderr if --v0 or --n was given.
+--projectile takes n from a ball in sea-level air (see 'arcmax drag') and needs --v0 and --g.
+
 examples:
-  arcmax optimum --model linear --n 1 --v0 1          # the paper's 60.2995 degrees
+  arcmax optimum --model linear --n 1 --v0 1 --g 1    # the paper's 60.2995 degrees
+  arcmax optimum --model quadratic --n 0.14 --v0 10 --g 9.81   # a ping-pong ball, SI
+  arcmax optimum --projectile baseball --v0 40 --g 9.81
   arcmax optimum --model vacuum --v0 20 --g 9.81      # 56.4658 degrees whatever v0 and g
   arcmax optimum --model power --n 0.5 --p 1.5 --json
   arcmax optimum --model linear --n 1 --objective range   # the angle of the longest range
@@ -56,9 +66,27 @@ SWEEP_EPILOG = """\
 number of steps; at most {max_angles} angles), or a comma list such as 30,45,60. The table
 lists the angles as given.
 
+Units as for 'arcmax optimum': --g 9.81 for SI numbers; left out, g = 1 (dimensionless).
+
 examples:
-  arcmax sweep --model linear --n 1 --v0 1 --angles 1.8:81:0.9
+  arcmax sweep --model linear --n 1 --v0 1 --g 1 --angles 1.8:81:0.9
   arcmax sweep --model quadratic --n 0.01 --v0 30 --g 9.81 --angles 10:80:10 -o sweep.parquet
+  arcmax sweep --projectile golf_ball --v0 60 --g 9.81 --angles 5:85:5
+"""
+
+DRAG_EPILOG = """\
+The drag strength of a sphere under quadratic drag, F/m = -n |v| v:
+  n = rho C_d A / (2 m)  [1/m],  A = pi d^2 / 4
+(m mass, d diameter, C_d drag coefficient, rho air density; 1.225 kg/m^3 is sea level in the
+International Standard Atmosphere). Without options it lists the example projectiles, with
+the source of each number; --projectile NAME shows one, --mass, --diameter and --cd compute
+n for any ball. The drag number of a launch at v0 is beta = n v0^2 / g.
+
+examples:
+  arcmax drag
+  arcmax drag --projectile baseball
+  arcmax drag --mass 0.0577 --diameter 0.067 --cd 0.55     # a tennis ball
+  arcmax optimum --model quadratic --n 0.0063 --v0 40 --g 9.81
 """
 
 VERIFY_EPILOG = """\
@@ -183,15 +211,31 @@ def parse_angles(spec: str) -> np.ndarray:
 
 
 def _medium_args(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", required=True, choices=MODELS, help="drag model")
+    from arcmax.projectiles import PROJECTILES
+
+    parser.add_argument(
+        "--model", choices=MODELS, help="drag model (required unless --projectile is given)"
+    )
     parser.add_argument(
         "--n",
         type=_number,
         default=None,
         help="drag strength n >= 0 (1/s for linear, 1/m for quadratic; default 0)",
     )
-    parser.add_argument("--v0", type=_number, default=1.0, help="launch speed, m/s (default 1)")
-    parser.add_argument("--g", type=_number, default=1.0, help="gravity, m/s^2 (default 1)")
+    parser.add_argument(
+        "--projectile",
+        choices=tuple(PROJECTILES),
+        help="quadratic drag of an example ball in sea-level air, n in 1/m ('arcmax drag'); "
+        "needs --v0 and --g",
+    )
+    parser.add_argument("--v0", type=_number, default=None, help="launch speed, m/s (default 1)")
+    parser.add_argument(
+        "--g",
+        type=_number,
+        default=None,
+        help="gravity, m/s^2: 9.81 for SI numbers (default 1, dimensionless units; a notice "
+        "says so when --v0 or --n is given)",
+    )
     parser.add_argument(
         "--p",
         type=_number,
@@ -249,6 +293,20 @@ def build_parser() -> argparse.ArgumentParser:
         "--angles", required=True, help="degrees: start:stop:step (stop included) or a,b,c"
     )
     swp.add_argument("-o", "--output", help="write Parquet (.parquet) or CSV (.csv) here")
+    drag = command(
+        "drag",
+        help="the drag strength n of a ball in air, and example projectiles",
+        description="The quadratic drag strength n = rho C_d A / (2 m) of a sphere, 1/m.",
+        epilog=DRAG_EPILOG,
+    )
+    drag.add_argument("--projectile", help="one of the example projectiles")
+    drag.add_argument("--mass", type=_number, help="mass m, kg")
+    drag.add_argument("--diameter", type=_number, help="diameter d, m")
+    drag.add_argument("--cd", type=_number, help="drag coefficient C_d (dimensionless)")
+    drag.add_argument(
+        "--air-density", type=_number, default=None, help="air density, kg/m^3 (default 1.225)"
+    )
+    drag.add_argument("--json", action="store_true", help="print JSON")
     ver = command(
         "verify",
         help="check a study archive against its manifest",
@@ -271,8 +329,49 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The notice printed after a result computed with g = 1 left implicit.
+G_NOTICE = (
+    "arcmax: note: --g not given, so g = 1 (dimensionless units: v0 = g = 1 set the scale, "
+    "n is beta); for SI numbers add --g 9.81"
+)
+
+
+def _resolve_projectile(args: argparse.Namespace) -> None:
+    """Fill in ``--model`` and ``--n`` from ``--projectile``; refuse what contradicts it."""
+    if args.projectile is None:
+        if args.model is None:
+            raise ValueError(
+                "--model is required (or --projectile, which implies --model quadratic)"
+            )
+        return
+    from arcmax.projectiles import projectile
+
+    ball = projectile(args.projectile)
+    if args.model not in (None, "quadratic"):
+        raise ValueError(
+            f"--projectile {ball.name}: a ball's drag is quadratic; leave out --model "
+            f"{args.model} or give --model quadratic"
+        )
+    if args.n is not None:
+        raise ValueError(
+            f"--projectile {ball.name} gives n = {ball.n:.6g} 1/m; leave out --n {_plain(args.n)}"
+        )
+    missing = [name for name in ("v0", "g") if getattr(args, name) is None]
+    if missing:
+        raise ValueError(
+            f"--projectile {ball.name}: n = {ball.n:.6g} 1/m is in SI units, so give "
+            f"{' and '.join('--' + m for m in missing)} in SI (e.g. --v0 40 --g 9.81)"
+        )
+    args.model, args.n = "quadratic", ball.n
+
+
 def _medium(args: argparse.Namespace) -> dict[str, float | None]:
-    """The engine's keyword arguments; refuses drag settings that the model would ignore."""
+    """The engine's keyword arguments; refuses drag settings that the model would ignore.
+
+    ``g`` left out is 1 (and ``v0`` 1): the caller prints :data:`G_NOTICE` after the result
+    if ``--v0`` or ``--n`` was given without ``--g``.
+    """
+    _resolve_projectile(args)
     model = MODEL_TABLE[args.model]
     if not model.has_drag and args.n not in (None, 0.0):
         *others, last = [m.name for m in MODEL_TABLE.values() if m.has_drag]
@@ -285,7 +384,102 @@ def _medium(args: argparse.Namespace) -> dict[str, float | None]:
             f"--p {_plain(args.p)}: only model {FREE_MODEL!r} takes an exponent "
             f"(model {args.model!r} has a fixed one)"
         )
-    return {"n": args.n or 0.0, "v0": args.v0, "g": args.g, "p": args.p}
+    return {
+        "n": args.n or 0.0,
+        "v0": 1.0 if args.v0 is None else args.v0,
+        "g": 1.0 if args.g is None else args.g,
+        "p": args.p,
+    }
+
+
+def _implicit_g(args: argparse.Namespace) -> bool:
+    """Whether a result used g = 1 without ``--g`` while ``--v0`` or ``--n`` was given."""
+    return args.g is None and (args.v0 is not None or args.n is not None)
+
+
+def _drag(args: argparse.Namespace) -> int:
+    """``arcmax drag``: the example projectiles, one of them, or n of a ball given by hand."""
+    from arcmax.projectiles import (
+        AIR_DENSITY,
+        PROJECTILES,
+        STANDARD_GRAVITY,
+        projectile,
+        quadratic_drag_strength,
+    )
+
+    by_hand = {"--mass": args.mass, "--diameter": args.diameter, "--cd": args.cd}
+    given = [k for k, v in by_hand.items() if v is not None]
+    rho = AIR_DENSITY if args.air_density is None else args.air_density
+    if args.projectile is not None and given:
+        raise ValueError(
+            f"--projectile {args.projectile} and {', '.join(given)}: give a projectile or "
+            "the ball's numbers, not both"
+        )
+    if given:
+        if len(given) < len(by_hand):
+            missing = [k for k in by_hand if k not in given]
+            raise ValueError(f"drag: give {', '.join(missing)} too (with {', '.join(given)})")
+        names = {"--mass": "mass", "--diameter": "diameter", "--cd": "drag_coefficient"}
+        try:
+            n = quadratic_drag_strength(
+                mass=args.mass, diameter=args.diameter, drag_coefficient=args.cd, air_density=rho
+            )
+        except ValueError as err:
+            for option, name in {**names, "--air-density": "air_density"}.items():
+                err = ValueError(str(err).replace(f"{name} must", f"{option} must", 1))
+            raise err from None
+        rows = [
+            {
+                "name": "(given)",
+                "mass": args.mass,
+                "diameter": args.diameter,
+                "drag_coefficient": args.cd,
+                "air_density": rho,
+                "n": n,
+                "terminal_speed": math.sqrt(STANDARD_GRAVITY / n),
+                "source": "",
+            }
+        ]
+    else:
+        if args.air_density is not None:
+            raise ValueError(
+                "--air-density goes with --mass, --diameter and --cd; the example projectiles "
+                f"are in sea-level air ({AIR_DENSITY} kg/m^3)"
+            )
+        balls = [projectile(args.projectile)] if args.projectile else list(PROJECTILES.values())
+        rows = [
+            {
+                "name": b.name,
+                "mass": b.mass,
+                "diameter": b.diameter,
+                "drag_coefficient": b.drag_coefficient,
+                "air_density": AIR_DENSITY,
+                "n": b.n,
+                "terminal_speed": b.terminal_speed(),
+                "source": b.source,
+            }
+            for b in balls
+        ]
+    if args.json:
+        print(json.dumps(rows if len(rows) > 1 else rows[0], allow_nan=False))
+        return 0
+    units = {
+        "mass": "kg",
+        "diameter": "m",
+        "drag_coefficient": "",
+        "air_density": "kg/m^3",
+        "n": "1/m",
+        "terminal_speed": "m/s (g = 9.80665)",
+    }
+    for i, row in enumerate(rows):
+        if i:
+            print()
+        print(row["name"])
+        for key, unit in units.items():
+            print(f"  {key:<17} {row[key]:<12.6g} {unit}".rstrip())
+        if row["source"]:
+            print(f"  source: {row['source']}")
+    return 0
 
 
 def _units(result_p: float) -> dict[str, str]:
@@ -400,12 +594,17 @@ def _run(args: argparse.Namespace) -> int:
         print(f"{args.archive}: OK")
         return 0
 
+    if args.command == "drag":
+        return _drag(args)
+
     medium = _medium(args)
     if args.command == "optimum":
         from arcmax.api import optimum
 
         result = optimum(args.model, **medium, objective=args.objective)
         _print_optimum(result, args.json)
+        if _implicit_g(args):
+            print(G_NOTICE, file=sys.stderr)
         return 0
 
     from arcmax.api import sweep
@@ -423,6 +622,8 @@ def _run(args: argparse.Namespace) -> int:
     else:
         fixed = MODEL_EXPONENTS[args.model]
         _print_sweep(frame, float(fixed if fixed is not None else args.p))
+    if _implicit_g(args):
+        print(G_NOTICE, file=sys.stderr)
     return 0
 
 

@@ -18,7 +18,9 @@ properties:
     default: paper
   g:
     type: number
-    description: Gravitational acceleration, m/s^2.
+    description: >-
+      Gravitational acceleration, m/s^2: 9.81 for a study in SI units.  The default, 1, is
+      the paper's dimensionless units (v0 = g = 1 set the scale, and n is then beta).
     exclusiveMinimum: 0
     default: 1.0
   shard_size:
@@ -51,7 +53,9 @@ properties:
       n:
         type: [array, object]
         description: >-
-          Drag strengths n >= 0 in F/m = -n |v|^(p-1) v (1/s for linear, 1/m for quadratic).  Either a list of values or a range mapping {start, stop, num, scale}
+          Drag strengths n >= 0 in F/m = -n |v|^(p-1) v (1/s for linear, 1/m for quadratic,
+          m^(1-p) s^(p-2) in general: one n is another medium at each p, so a study over
+          several p is given in beta, and a grid that crosses p with fixed n warns).  Either a list of values or a range mapping {start, stop, num, scale}
           (num values from start to stop, both included).
         items:
           type: number
@@ -82,7 +86,8 @@ properties:
       beta:
         type: [array, object]
         description: >-
-          Drag numbers beta = n v0^p / g >= 0, instead of n: each point gets n = beta g / v0^p.  At most arcmax.params.BETA_MAX.  Either a list of values or a range mapping {start, stop, num, scale}
+          Drag numbers beta = n v0^p / g >= 0, instead of n: each point gets n = beta g / v0^p
+          (the axis of an exponent study: beta, not n, decides the optimum at every p).  At most arcmax.params.BETA_MAX.  Either a list of values or a range mapping {start, stop, num, scale}
           (num values from start to stop, both included).
         items:
           type: number

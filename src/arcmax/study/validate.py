@@ -220,6 +220,7 @@ def load_study(
         shard_size=int(config.get("shard_size", DEFAULT_SHARD_SIZE)),
     )
     _check_shard_count(study)
+    _warn_exponents_in_n(study, axes, warn)
     check_path_lengths(study, base_dir)
     if given_resolved is not _NOT_GIVEN:
         _check_resolved(study, given_resolved)
@@ -264,6 +265,38 @@ def _check_resolved(study: Study, given: Any) -> None:
             f"{where} = {_show(mine)}, but this config resolves to {_show(value)}; the rerun "
             "would not be the archived study (leave out resolved to run the config as it is)"
         )
+
+
+def _warn_exponents_in_n(
+    study: Study, axes: dict[str, tuple[float, ...]], warn: Callable[[str], None]
+) -> None:
+    """Warn when the map (Fig. 11) is drawn over a grid that crosses exponents with fixed n.
+
+    The unit of ``n`` is ``m^(1-p) s^(p-2)``, so one ``n`` at several ``p`` is a different
+    medium at each ``p``, and its drag number ``beta = n v0^p / g`` moves with ``p``: unless
+    ``v0 = 1`` (where ``beta = n / g`` at every ``p``), the points fall on a few
+    diagonals of the ``(p, log beta)`` plane instead of covering it.  Warned when fewer than
+    three drag numbers are common to every exponent; an exponent study is given in ``beta``.
+    """
+    from arcmax.study.canonical import canonical_float
+
+    if axes.get("n") is None or len(study.distinct_p) < 2:
+        return
+    if "fig11_theta_max_map" not in study.figure_stems()["plot_summary"]:
+        return
+    betas: dict[float, set[float]] = {}
+    for pt in study.points:
+        if pt.model in MODELS_WITH_DRAG:
+            betas.setdefault(pt.p, set()).add(canonical_float(pt.beta(study.g)))
+    if len(set.intersection(*betas.values())) >= 3:
+        return
+    ps = ", ".join(f"{p:g}" for p in study.distinct_p)
+    ns = ", ".join(f"{n:g}" for n in axes["n"])
+    warn(
+        f"grid crosses p = {ps} with fixed n = {ns}: n's unit m^(1-p) s^(p-2) changes with "
+        "p, so each p is another medium and the map (Fig. 11) shows a few diagonal lines "
+        "of points; give the drag as grid.beta (beta = n v0^p / g) for an exponent study"
+    )
 
 
 def _check_shard_count(study: Study) -> None:

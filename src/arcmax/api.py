@@ -11,7 +11,13 @@ from numpy.typing import ArrayLike
 from arcmax.core.flight import Flight
 from arcmax.core.optimize import maximise
 from arcmax.engine import dimensionless_flights, evaluate
-from arcmax.params import THETA_MIN_RAD, LaunchProblem, check_angles, make_medium
+from arcmax.params import (
+    THETA_MIN_RAD,
+    LaunchProblem,
+    check_angles,
+    check_array_input,
+    make_medium,
+)
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
@@ -116,7 +122,9 @@ def sweep(
     ------
     ValueError
         For an unknown model, a parameter out of range, an angle outside (0, pi/2] (or
-        (0, 90] degrees), or neither or both of ``theta_rad`` and ``theta_deg``.
+        (0, 90] degrees), or neither or both of ``theta_rad`` and ``theta_deg``; for a
+        masked array with masked values (masks are not honoured: pass ``.compressed()``)
+        and for ``float16`` input (3 significant digits: 45.1 would be 45.09375).
     """
     import pandas as pd  # here, so that sweep_arrays and optimum stay free of pandas
 
@@ -137,12 +145,23 @@ def sweep_arrays(
     """The columns of :func:`sweep` as a dict of NumPy arrays, in :data:`SWEEP_COLUMNS` order.
 
     Same arguments, checks, units and accuracy as :func:`sweep`; for callers that need no
-    DataFrame (pipeline jobs writing Parquet with pyarrow).
+    DataFrame (pipeline jobs writing Parquet with pyarrow).  The angles go to the engine in
+    blocks of ``_PAIRS_PER_CALL`` (65,536), so that memory stays bounded whatever their
+    number: the result's 64 bytes an angle plus ~150 MB of work arrays (10^6 angles of power
+    drag peak below 400 MB of resident memory, the interpreter included).
     """
     g = _gravity(g, v0 is not None, "sweep_arrays")
     medium = make_medium(model, n=n, v0=1.0 if v0 is None else v0, g=g, p=p)
     theta, degrees = _angles(theta_rad, theta_deg)
-    out = {"theta_rad": theta, "theta_deg": degrees, **evaluate(medium, theta)}
+    out = {"theta_rad": theta, "theta_deg": degrees}
+    out.update({name: np.empty(theta.size) for name in SWEEP_COLUMNS[2:]})
+    # The engine's work arrays grow with the angles of one call (~2 kB an angle for power
+    # drag): calls of at most _PAIRS_PER_CALL angles keep a sweep of 10^6 angles under
+    # ~250 MB, its result columns (64 B an angle) included.
+    for start in range(0, theta.size, _PAIRS_PER_CALL):
+        part = slice(start, start + _PAIRS_PER_CALL)
+        for name, values in evaluate(medium, theta[part]).items():
+            out[name][part] = values
     return {name: out[name] for name in SWEEP_COLUMNS}
 
 
@@ -178,11 +197,14 @@ def _points(
     arrays = []
     names = ("n", "v0", "g", "p") if per_point else ("n", "v0", "g")
     listed = f"{', '.join(names[:-1])} and {names[-1]}"
-    for name, value in zip(names, (n, v0, g, p), strict=False):
+    given = dict(zip(names, (n, v0, g, p), strict=False))
+    _check_series_aligned(given)
+    for name, value in given.items():
         if isinstance(value, str | bytes):
             raise ValueError(
                 f"{name} must be a finite real number or an array of them, got {value!r}"
             )
+        check_array_input(name, value)
         arrays.append(np.asarray(value, dtype=object))
     try:
         columns = np.broadcast_arrays(*arrays)
@@ -205,6 +227,37 @@ def _points(
             values = f"n={ni!r}, v0={vi!r}, g={gi!r}" + (f", p={pi!r}" if per_point else "")
             raise ValueError(f"point {i} ({values}): {err}") from None
     return media
+
+
+def _check_series_aligned(given: dict[str, object]) -> None:
+    """Refuse pandas Series with different indexes: the points are paired by position.
+
+    Pairing ``n`` of index ``[5, 7]`` with ``v0`` of index ``[7, 5]`` by position would pair
+    values of different labels; arcmax does not align them (that is the caller's choice of
+    join), so they must carry the same index, in the same order.
+    """
+    series = {
+        name: value
+        for name, value in given.items()
+        if type(value).__module__.startswith("pandas") and hasattr(value, "index")
+    }
+    if len(series) < 2:
+        return
+    (first, head), *rest = series.items()
+    for name, value in rest:
+        if not head.index.equals(value.index):
+            raise ValueError(
+                f"{first} and {name} are pandas Series with different indexes "
+                f"({_labels(head.index)} and {_labels(value.index)}); points are "
+                f"paired by position, so align them first ({name}.reindex({first}.index)) "
+                "or pass plain arrays (.to_numpy())"
+            )
+
+
+def _labels(index: object) -> str:
+    """The first labels of a pandas index, for a message."""
+    labels = list(index[:4])  # type: ignore[index]
+    return f"[{', '.join(map(repr, labels[:3]))}{', ...' if len(labels) > 3 else ''}]"
 
 
 def optima(
@@ -231,7 +284,10 @@ def optima(
         The drag law, as for :func:`sweep`.
     n, v0 : array_like
         Drag strength and launch speed (m/s), broadcast to one 1-D shape of points with
-        ``g``; each point is checked as by :func:`sweep`.
+        ``g``; each point is checked as by :func:`sweep`.  Points are paired by position:
+        pandas Series with different indexes are refused, not aligned (align them with
+        ``.reindex`` first); masked arrays with masked values and floats narrower than
+        float32 are refused.
     g : array_like, optional
         Gravity, m/s^2: 9.81 for SI numbers.  Left out it is 1 (the dimensionless units of
         the paper), with a :class:`UnitsWarning`, as for :func:`sweep`.
@@ -339,6 +395,7 @@ def _sweep_bracket(
             "theta_rad and values go together: give both (a sweep to bracket with) or neither"
         )
     theta = check_angles(theta_rad)
+    check_array_input("values", values)
     try:
         table = np.asarray(values, dtype=np.float64)
     except (TypeError, ValueError):

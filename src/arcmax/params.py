@@ -25,6 +25,7 @@ __all__ = [
     "THETA_MIN_RAD",
     "LaunchProblem",
     "check_angles",
+    "check_array_input",
     "make_medium",
     "shown_number",
 ]
@@ -114,6 +115,43 @@ _NOT_REAL = (
 )
 
 
+#: Fewest bytes of a floating-point input: float16 keeps 3 significant digits (45.1 reads
+#: 45.09375), too few for any parameter or angle; float32 (7 digits) and wider are taken.
+MIN_FLOAT_BYTES = 4
+
+
+def check_array_input(name: str, value: object) -> None:
+    """Refuse inputs whose values would be silently changed: masks and short floats.
+
+    A numpy masked array with masked entries is refused (its masked values would be
+    computed as if unmasked; a masked array with nothing masked is taken as its data), and so
+    is a floating dtype narrower than float32 (``numpy.float16`` scalars and arrays, and
+    sequences of them), whose rounding the caller cannot see once converted to float64.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument, what is wrong and what to pass instead.
+    """
+    if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
+        raise ValueError(
+            f"{name} is a masked array with {int(np.ma.count_masked(value))} masked "
+            f"value(s); masks are not honoured, so pass {name}.compressed() (the unmasked "
+            "values only) or an array without a mask"
+        )
+    if value is np.ma.masked:
+        raise ValueError(f"{name} is numpy.ma.masked: give a number")
+    dtype = getattr(value, "dtype", None)
+    if dtype is None and isinstance(value, list | tuple):
+        short = (x for x in value if isinstance(x, np.floating) and x.itemsize < MIN_FLOAT_BYTES)
+        dtype = getattr(next(short, None), "dtype", None)
+    if isinstance(dtype, np.dtype) and dtype.kind == "f" and dtype.itemsize < MIN_FLOAT_BYTES:
+        raise ValueError(
+            f"{name} has dtype {dtype}, which keeps 3 significant digits (45.1 is stored as "
+            "45.09375); give float32 or float64"
+        )
+
+
 def shown_number(value: float, digits: int = 12) -> str:
     """``value`` in ``digits`` significant digits where they give it back, else in full.
 
@@ -137,6 +175,7 @@ def _real(name: str, value: object) -> float:
     floating scalars).  Refused: ``bool``, strings, complex, ``timedelta64`` (a numpy
     integer subclass) and ``datetime64``.  ``-0.0`` is returned as ``0.0``.
     """
+    check_array_input(name, value)
     if isinstance(value, _NOT_REAL) or not isinstance(value, Real | np.floating | np.integer):
         raise ValueError(
             f"{name} must be a finite real number (not bool, string, complex or time), "
@@ -256,8 +295,9 @@ def check_angles(
     ----------
     theta_rad : array_like
         Launch angles, radians: a real scalar or a non-empty 1-D sequence or array of finite
-        reals (Python or numpy integers and floats of any precision).  Bools, strings,
-        complex numbers, ``timedelta64`` and ``datetime64`` are refused, not converted.
+        reals (Python or numpy integers, float32 and wider floats).  Bools, strings,
+        complex numbers, ``timedelta64``, ``datetime64``, ``float16`` and masked arrays with
+        masked values are refused (:func:`check_array_input`), not converted.
     name : str
         The argument's name, for the error message.
 
@@ -275,6 +315,7 @@ def check_angles(
         Naming the argument and the first offending value.
     """
     raw = theta_rad
+    check_array_input(name, raw)
     if isinstance(raw, list | tuple):
         for item in raw:
             if isinstance(item, _NOT_REAL):

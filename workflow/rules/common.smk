@@ -5,6 +5,7 @@ import os
 import sys
 
 from arcmax.models import MODEL_PATTERN
+from arcmax.provenance import engine_id
 from arcmax.study import (
     ConfigError,
     load_study,
@@ -101,6 +102,10 @@ MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 BETA_OF = STUDY.beta_of
 gc.freeze()
 gc.enable()
+# What computes the shards (arcmax.provenance): a param of sweep_shard, so that a new arcmax
+# version or a change of the engine's code reruns the shards by itself; comments and
+# docstrings do not.
+ENGINE_ID = engine_id()
 #: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took
 #: 0.02-0.04 s a point when this was set and take 2-3 ms now (benchmarks/pipeline.json); 0.06
 #: is kept as a wide margin for slow or shared cluster nodes.  Memory: the

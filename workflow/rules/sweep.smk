@@ -17,5 +17,6 @@ rule sweep_shard:
         points=get_shard_points,
         angles_deg=get_angles_deg,
         g=STUDY.g,
+        engine=ENGINE_ID,
     script:
         "../scripts/sweep_shard.py"

@@ -1,46 +1,10 @@
 """Sweep one shard of grid points over the configured angles and refine their optima.
 
-Lean on purpose: it imports the engine and pyarrow, never pandas or matplotlib.
+The work is arcmax.shard_job.sweep_shard.  This file stays this short because Snakemake
+reruns every shard when it is newer than the shards, whatever the edit; a change of the
+package's engine reruns them through the rule's `engine` param instead.
 """
 
-import time
+from arcmax.shard_job import sweep_shard
 
-
-def main(smk) -> None:
-    """Run the job described by the ``snakemake`` object ``smk``."""
-    from arcmax.job import start_job
-
-    start_job(smk)
-
-    from arcmax.data.compute import write_shard
-    from arcmax.study import make_point
-
-    model, shard = smk.wildcards.model, smk.wildcards.shard
-    # [n, v0, p], and the configured beta as a fourth value where the grid is in beta.
-    points = [make_point(model, *row[:3]) for row in smk.params.points]
-    betas = [row[3] for row in smk.params.points] if smk.params.points[0][3:] else None
-    angles = smk.params.angles_deg
-    print(
-        f"shard {model}/{shard}: {len(points)} points x {len(angles)} angles, g = {smk.params.g!r}"
-    )
-    start = time.perf_counter()
-
-    def progress(done: int, total: int) -> None:
-        print(f"{done}/{total} points done ({time.perf_counter() - start:.1f} s)")
-
-    write_shard(
-        model,
-        shard,
-        points,
-        smk.params.g,
-        angles,
-        smk.output.sweep,
-        smk.output.optima,
-        progress=progress,
-        betas=betas,
-    )
-    print("done")
-
-
-if __name__ == "__main__":
-    main(snakemake)  # noqa: F821
+sweep_shard(snakemake)  # noqa: F821

@@ -25,6 +25,11 @@ configfile: "config/config.yaml"
 report: "workflow/report/workflow.rst"
 
 
+# Snakemake keeps the default target of the Snakefile that it runs, never one of an included
+# file: this file defines `rule all`, and workflow/Snakefile defines it for a module only.
+ARCMAX_ENTRY_SNAKEFILE = True
+
+
 include: "workflow/Snakefile"
 
 

@@ -392,6 +392,9 @@ def test_a_linked_source_file_is_archived_under_its_own_name(
     (project / "config").mkdir(parents=True)
     elsewhere.mkdir()
     (project / "Snakefile").write_text("# the workflow\n")
+    for name in archive.REQUIRED_SOURCES[1:]:  # the rest of a complete source, as stubs
+        (project / name).parent.mkdir(parents=True, exist_ok=True)
+        (project / name).write_text(f"# {name}\n")
     (elsewhere / "sheet.tsv").write_text("model\tn\tv0\tp\n")
     (project / "config" / "sheet.tsv").symlink_to(elsewhere / "sheet.tsv")
     (project / "local.tsv").write_text("local\n")

@@ -215,12 +215,19 @@ def get_resolved_config(wildcards):
 def get_workflow_sources(wildcards):
     """What it takes to run the study again, archived under source/
     (arcmax.data.archive.source_files), relative to the working directory, so that a moved or
-    copied project records the same inputs.  An input function: the folders are listed only
-    where the archive is built, not each time a job reads the workflow."""
+    copied project records the same inputs.  Taken from the project that holds this workflow
+    (ARCMAX_ROOT, workflow/Snakefile), not from the Snakefile that runs it: used as a module,
+    that is the host's.  An input function: the folders are listed only where the archive is
+    built, not each time a job reads the workflow."""
     from arcmax.data.archive import source_files
 
+    if ARCMAX_ROOT is None:
+        raise ValueError(
+            "the archive copies the workflow's source from disk, and this workflow is read "
+            "from a remote source: use it from a local clone to build archives"
+        )
     sheet = STUDY.config.get("grid_sheet")
-    return [os.path.relpath(path) for path in source_files(workflow.basedir, sheet)]
+    return [os.path.relpath(path) for path in source_files(ARCMAX_ROOT, sheet)]
 
 
 def get_archive_inputs(wildcards):

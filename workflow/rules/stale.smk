@@ -4,20 +4,60 @@
 # of removed media) is deleted and listed in logs/<study>/stale_outputs.log and on stderr.
 
 
-onstart:
+def arcmax_onstart(log=None):
     # Only here is the executor known: `--touch` would bless whatever the folder holds.
     if workflow.touch:
         _refuse_touch_over_other_data()
     _sigterm_off_the_main_thread()
 
 
-onsuccess:
+def arcmax_onsuccess(log=None):
     _remove_stale()
     _cancel_scheduler_timers()
 
 
-onerror:
+def arcmax_onerror(log=None):
     _cancel_scheduler_timers()
+
+
+onstart:
+    arcmax_onstart()
+
+
+onsuccess:
+    arcmax_onsuccess()
+
+
+onerror:
+    arcmax_onerror()
+
+
+def _attach_handlers_to_the_host():
+    """Used as a module, run these handlers with the host's run.
+
+    Snakemake keeps the onstart/onsuccess/onerror of the main Snakefile only, so a module's
+    are dropped (and its stale shards stayed).  Each is chained before the host's handler as
+    registered so far; a host that defines its own handler after the `module` statement
+    replaces it.
+    """
+    for name, ours in (
+        ("_onstart", arcmax_onstart),
+        ("_onsuccess", arcmax_onsuccess),
+        ("_onerror", arcmax_onerror),
+    ):
+        theirs = getattr(workflow, name, None)
+        if theirs is None:  # another Snakemake: nothing to attach to
+            return
+
+        def both(log, ours=ours, theirs=theirs):
+            ours(log)
+            theirs(log)
+
+        setattr(workflow, name, both)
+
+
+if not workflow.modifier.is_main_snakefile():
+    _attach_handlers_to_the_host()
 
 
 def _sigterm_off_the_main_thread():

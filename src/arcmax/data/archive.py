@@ -385,6 +385,7 @@ def verify_archive(path: str | os.PathLike[str]) -> list[str]:
             )
             flagged.add(name)
     problems += _check_crate(top, metadata.get(CRATE_METADATA), seen, flagged)
+    problems += [f"{top}/{line}" for line in missing_sources(set(seen))]
     # A file the manifest already flags (altered) is not reported again for what follows
     # from it (an altered shard is also unreadable).
     problems += [
@@ -541,6 +542,39 @@ SOURCE_FOLDERS = ("workflow", "config", "profiles", "src/arcmax")
 SOURCE_FILES = ("pyproject.toml", "uv.lock", "README.md")
 
 
+#: What a study archive's ``source/`` must hold for ``uv run snakemake`` to run the study
+#: again there: the entry Snakefile, the workflow with its rules and schemas, the default
+#: config, the package and its project file and lock.  :func:`verify_archive` refuses a
+#: study archive (one with ``config.yaml``) without them, and :func:`build_study_archive`
+#: refuses to build one.
+REQUIRED_SOURCES = (
+    "Snakefile",
+    "workflow/Snakefile",
+    "workflow/rules/common.smk",
+    "workflow/schemas/config.schema.yaml",
+    "config/config.yaml",
+    "src/arcmax/__init__.py",
+    "src/arcmax/engine.py",
+    "pyproject.toml",
+    "uv.lock",
+)
+
+
+def missing_sources(names: set[str]) -> list[str]:
+    """One line per file of :data:`REQUIRED_SOURCES` absent from a study archive's members
+    ``names`` (paths inside the top folder); none for an archive without ``config.yaml``."""
+    from arcmax.data.crate import SOURCE_DIR
+
+    if "config.yaml" not in names:
+        return []
+    return [
+        f"{SOURCE_DIR}/{name}: missing; the archive's {SOURCE_DIR}/ cannot run the study "
+        "again without it"
+        for name in REQUIRED_SOURCES
+        if f"{SOURCE_DIR}/{name}" not in names
+    ]
+
+
 def source_files(
     base: str | os.PathLike[str], grid_sheet: str | os.PathLike[str] | None = None
 ) -> list[Path]:
@@ -596,7 +630,8 @@ def build_study_archive(
     sources : list of path, optional
         What it takes to run the study again (the root ``Snakefile``, ``workflow/``,
         ``config/``, ``profiles/``, ``src/arcmax/``, ``pyproject.toml``, ``uv.lock``), stored
-        under ``source/`` by their path relative to ``source_root``.
+        under ``source/`` by their path relative to ``source_root``; ValueError when one of
+        :data:`REQUIRED_SOURCES` is not among them.
     source_root : path
         The folder of the root ``Snakefile``.
     environ : mapping, optional
@@ -631,6 +666,12 @@ def build_study_archive(
             raise ValueError(f"{path}: a source file outside {source_root}")
         rel = rel.as_posix()
         members[f"{SOURCE_DIR}/{rel}"] = Path(path).read_bytes()
+    incomplete = missing_sources(set(members))
+    if incomplete:
+        raise ValueError(
+            f"the workflow's source under {source_root} is incomplete; not archiving:\n  "
+            + "\n  ".join(incomplete)
+        )
     sheet = config.get("grid_sheet")
     if sheet and f"{SOURCE_DIR}/{PurePosixPath(str(sheet))}" not in members:
         import sys

@@ -276,23 +276,28 @@ def test_report(small_run: Path) -> None:
 
 
 def test_sweep_job_starts_lean() -> None:
-    """The sweep script imports neither matplotlib nor the plotting module."""
+    """The sweep script (and arcmax.shard_job, which it calls) imports neither matplotlib
+    nor the plotting module."""
     script = REPO / "workflow" / "scripts" / "sweep_shard.py"
+    job = REPO / "src" / "arcmax" / "shard_job.py"
     imported = set()
-    for node in ast.walk(ast.parse(script.read_text())):
+    for node in ast.walk(ast.parse(script.read_text() + job.read_text())):
         if isinstance(node, ast.ImportFrom):
             imported.add(node.module or "")
         elif isinstance(node, ast.Import):
             imported.update(alias.name for alias in node.names)
     assert imported <= {
+        "__future__",
         "sys",
         "time",
+        "typing",
+        "arcmax.shard_job",
         "arcmax.job",
         "arcmax.data.compute",
         "arcmax.study",
     }, imported
     code = (
-        "import sys, arcmax.job, arcmax.data.compute, arcmax.study\n"
+        "import sys, arcmax.job, arcmax.data.compute, arcmax.study, arcmax.shard_job\n"
         "from arcmax.study import make_point\n"
         "from arcmax.data.compute import compute_shard\n"
         "pt = make_point('linear', 1.0, 1.0, None)\n"

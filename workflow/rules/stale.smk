@@ -36,7 +36,7 @@ def _attach_handlers_to_the_host():
     """Used as a module, run these handlers with the host's run.
 
     Snakemake keeps the onstart/onsuccess/onerror of the main Snakefile only, so a module's
-    are dropped (and its stale shards stayed).  Each is chained before the host's handler as
+    are dropped, and its stale shards would stay.  Each is chained before the host's handler as
     registered so far; a host that defines its own handler after the `module` statement
     replaces it.
     """

@@ -6,6 +6,7 @@ import sys
 
 from arcmax.data.stale import stale_key, stale_outputs
 from arcmax.models import MODEL_PATTERN
+from arcmax.provenance import engine_id
 from arcmax.study import (
     ConfigError,
     interpreter_path_problem,
@@ -161,6 +162,10 @@ MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 BETA_OF = STUDY.beta_of
 gc.freeze()
 gc.enable()
+# What computes the shards (arcmax.provenance): a param of sweep_shard, so that a new arcmax
+# version or a change of the engine's code reruns the shards by itself; comments and
+# docstrings do not.
+ENGINE_ID = engine_id()
 #: Cost of a point at 180 angles, seconds, for the runtime limit: sweep and both optima took
 #: 0.02-0.04 s a point when this was set and take 2-3 ms now (benchmarks/pipeline.json); 0.06
 #: is kept as a wide margin for slow or shared cluster nodes.  Memory: the
@@ -270,12 +275,19 @@ def get_resolved_config(wildcards):
 def get_workflow_sources(wildcards):
     """What it takes to run the study again, archived under source/
     (arcmax.data.archive.source_files), relative to the working directory, so that a moved or
-    copied project records the same inputs.  An input function: the folders are listed only
-    where the archive is built, not each time a job reads the workflow."""
+    copied project records the same inputs.  Taken from the project that holds this workflow
+    (ARCMAX_ROOT, workflow/Snakefile), not from the Snakefile that runs it: used as a module,
+    that is the host's.  An input function: the folders are listed only where the archive is
+    built, not each time a job reads the workflow."""
     from arcmax.data.archive import source_files
 
+    if ARCMAX_ROOT is None:
+        raise ValueError(
+            "the archive copies the workflow's source from disk, and this workflow is read "
+            "from a remote source: use it from a local clone to build archives"
+        )
     sheet = STUDY.config.get("grid_sheet")
-    return [os.path.relpath(path) for path in source_files(workflow.basedir, sheet)]
+    return [os.path.relpath(path) for path in source_files(ARCMAX_ROOT, sheet)]
 
 
 def get_archive_inputs(wildcards):

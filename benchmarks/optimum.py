@@ -34,6 +34,7 @@ import arcmax
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from optimum_reference import reference_optimum
+from provenance import provenance
 
 CASES = [("vacuum", None), ("linear", None), ("quadratic", None), ("power", 0.5), ("power", 1.5)]
 ANGLES = np.radians(np.arange(0.5, 90.01, 0.5))  # 180 angles
@@ -104,6 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         " would overwrite it)",
     )
     args = parser.parse_args(argv)
+    started = provenance(None if argv is None else [sys.argv[0], *argv])
     points = args.points or (100 if args.small else 1000)
     repeat = args.repeat or (1 if args.small else 3)
     scalar_points = min(points, 20 if args.small else 100)
@@ -127,6 +129,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     result = {
         "benchmark": "optimum",
+        "provenance": started,
         "small": args.small,
         "points": points,
         "repeat": repeat,

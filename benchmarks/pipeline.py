@@ -22,9 +22,11 @@ as ``snakemake_plugins``).  For each study, in one run on this machine:
   ``pipeline_over_engine``), and with the libraries' default threads
   (``engine_only_default_threads_s``, ``pipeline_over_engine_default_threads``).
 
-It prints a table and writes ``benchmarks/pipeline.json``.  The targets (issue 7): 10^4
-points <= 60 s, 10^5 <= 10 min, time per point flat within 2x from 10^3 to 10^5, the paper
-study <= 8 s, pipeline within 1.5x of the engine alone at >= 10^4 points.
+It prints a table and writes ``benchmarks/pipeline.json``, whose ``provenance`` block
+(``benchmarks/provenance.py``) gives the commit, the machine, its load and the command.  The
+performance targets: 10^4 points <= 60 s, 10^5 <= 10 min, time per point flat within 2x from
+10^3 to 10^5, the paper study <= 8 s, pipeline within 1.5x of the engine alone at >= 10^4
+points.
 """
 
 from __future__ import annotations
@@ -47,6 +49,7 @@ import time
 from pathlib import Path
 
 import yaml
+from provenance import provenance
 
 REPO = Path(__file__).resolve().parents[1]
 PROJECT_FILES = ("Snakefile", "workflow", "config", "profiles", "uv.lock")
@@ -310,6 +313,7 @@ def main() -> None:
         return
     import arcmax
 
+    started = provenance()
     # The project's own modules are installed editable: `uv sync --compile-bytecode` compiles
     # only the installed packages, and where PYTHONDONTWRITEBYTECODE is set (as on the
     # benchmark machine) every job would compile src/arcmax afresh, which a normal
@@ -327,6 +331,8 @@ def main() -> None:
             results.append(run_study(Path(tmp), name, config, args.cores, args.engine_sample))
             print(json.dumps(results[-1]), flush=True)
     record = {
+        "benchmark": "pipeline",
+        "provenance": started,
         "cores": args.cores,
         "bytecode": bytecode_state(),
         "cpu_count": os.cpu_count(),

@@ -92,12 +92,13 @@ def test_bad_p_refused(bad):
 
 
 def test_readme_block_is_the_computed_table():
-    # The README's weak-drag table is the output of `python -m arcmax.science.findings
-    # --readme`, not typed in: c1, the printed error of c2 and p_c must match, c2 within its
-    # error, and the engine's c1 within 1e-8 (its last digit is the engine's noise).
+    # The weak-drag table of the docs' Findings page is the output of `python -m
+    # arcmax.science.findings --readme`, not typed in: c1, the printed error of c2 and p_c
+    # must match, c2 within its error, and the engine's c1 within 1e-8 (its last digit is
+    # the engine's noise).
     from pathlib import Path
 
-    text = (Path(__file__).parents[1] / "README.md").read_text()
+    text = (Path(__file__).parents[1] / "docs" / "explanation" / "findings.md").read_text()
     block = text.split("<!-- weak-drag:start -->")[1].split("<!-- weak-drag:end -->")[0]
     rows = [
         line.strip("|").split("|")

@@ -46,6 +46,8 @@ def _cell(text: object) -> str:
     text = " ".join(str(text).split()).replace("\\", "\\\\")
     for char in "*|`_":
         text = text.replace(char, "\\" + char)
+    if text.startswith(("-", "+")):  # not a bullet list
+        text = "\\" + text
     return text
 
 
@@ -292,7 +294,10 @@ def _provenance_lines(record: dict, path: Path) -> list[str]:
             or "not recorded",
         ),
         ("software", ", ".join(f"{k} {v}" for k, v in software.items() if v) or "not recorded"),
-        ("load at start", ", ".join(map(str, prov.get("load_average_at_start") or [])) or "-"),
+        (
+            "load at start",
+            ", ".join(map(str, prov.get("load_average_at_start") or [])) or "not recorded",
+        ),
     ]
     out = [f":{k}: {v}" for k, v in facts]
     if prov.get("note"):
@@ -302,7 +307,7 @@ def _provenance_lines(record: dict, path: Path) -> list[str]:
 
 def _fmt(value: object, spec: str) -> str:
     if value is None or (isinstance(value, float) and value != value):
-        return "-"
+        return "n/a"
     return format(value, spec)
 
 
@@ -346,10 +351,10 @@ def _pipeline_table(record: dict) -> list[str]:
             [
                 r["study"],
                 _fmt(r.get("points"), ",d") if r.get("points") else "3",
-                str(r["jobs"].get("total", "-")),
+                str(r["jobs"].get("total", "n/a")),
                 _fmt(r["dry_run_s"], ".1f"),
                 _fmt(r["wall_s"], ".1f"),
-                _fmt(1e3 * r["s_per_point"], ".1f") if "s_per_point" in r else "-",
+                _fmt(1e3 * r["s_per_point"], ".1f") if "s_per_point" in r else "n/a",
                 _fmt(r.get("engine_only_s"), ".1f"),
                 _fmt(r.get("pipeline_over_engine"), ".2f"),
                 _fmt(peak, ".0f"),

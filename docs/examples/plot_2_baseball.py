@@ -21,6 +21,7 @@ G = 9.81  # m/s^2
 RHO = 1.2  # kg/m^3, air at 20 °C
 
 
+# The drag strength of a sphere, computed here from its definition.
 def quadratic_drag_strength(mass, diameter, drag_coefficient, density=RHO):
     """n = rho C_d A / (2 m), 1/m, for a sphere of this mass (kg) and diameter (m)."""
     area = np.pi * diameter**2 / 4

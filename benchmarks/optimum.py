@@ -1,4 +1,4 @@
-"""Optimum benchmark: the batched optimum against a 180-angle sweep and the old scalar loop.
+"""Optimum benchmark: the batched optimum against a 180-angle sweep and a scalar loop.
 
 Run as ``uv run python benchmarks/optimum.py`` (the lead, on a quiet machine) or with
 ``--small`` (fewer points, one repetition: a minute or so on a busy 2-core machine; it writes
@@ -11,7 +11,7 @@ per point of
   :func:`arcmax.sweep_arrays` call per point, as the pipeline computes it;
 - ``batched``: :func:`arcmax.optima` over all points, built-in bracket grid;
 - ``batched_sweep``: the same, bracketed by the sweep's angles and arc lengths;
-- ``scalar``: arcmax 0.1's per-point optimiser (``tests/optimum_reference.py``), on a subset;
+- ``scalar``: a per-point scalar optimiser (``tests/optimum_reference.py``), on a subset;
 
 and the largest difference in ``theta*`` between the batched and the scalar optimiser on that
 subset, over the points whose maximum is resolved (uncertainty < 1e-8 degrees) and over the

@@ -242,9 +242,9 @@ def test_uncertainty_is_reported_and_small_away_from_the_vertical():
         assert arcmax.optimum(model, n=n, p=p)["theta_max_uncertainty_deg"] < 1e-8
 
 
-# Power-law points that crashed before the analytic terminal tail ("descent did not land",
-# issue 11): the fall at beta = 10 in the time domain, and beta = 1000 (a fall of up to 1e12
-# in z, beyond any time-domain solver) against the z-form mpmath reference.
+# Power-law points whose descent only the analytic terminal tail finishes (without it:
+# "descent did not land"): the fall at beta = 10 in the time domain, and beta = 1000 (a fall
+# of up to 1e12 in z, beyond any time-domain solver) against the z-form mpmath reference.
 @pytest.mark.parametrize("p", [0.4, 0.45, 0.47])
 def test_repaired_power_points_against_dop853(p):
     theta = np.radians(np.array([0.5, 15.0, 55.0, 82.0, 89.9]))

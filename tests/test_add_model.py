@@ -1,11 +1,11 @@
-"""The README's "Adding a drag model", followed in a copy of the project (issue 10).
+"""The how-to "Add a drag model" (docs/how-to/add-drag-model.md), in a copy of the project.
 
 The new model is cubic drag, F/m = -n |v|^2 v (p = 3): one row of the models table, then
 ``python -m arcmax.models`` to rewrite the schemas' model enums.  Nothing else is edited, and
 the API, the config validation and a whole study (sweeps, optima, fits, maxima, every figure,
 the Findings) take it.  Its optimum must equal that of model power at p = 3, which the
-engine computes by the same hodograph quadrature (strength 2: an independent path through
-the API, to 1e-9 degrees), and its row in the study's maxima must match the API's.
+engine computes by the same hodograph quadrature (a second path through the API, to 1e-9
+degrees), and its row in the study's maxima must match the API's.
 """
 
 from __future__ import annotations

@@ -250,7 +250,7 @@ def test_gzip_header_has_no_name(tmp_path: Path) -> None:
     assert gzip.decompress(data)  # a valid gzip stream
 
 
-# --- verify hardening (issue 11 §4): bad manifest entries, bounded memory, duplicates -------
+# --- verify hardening: bad manifest entries, bounded memory, duplicates --------------------
 
 
 def _manifest_archive(path: Path, manifest: bytes, files: dict[str, bytes] | None = None) -> Path:

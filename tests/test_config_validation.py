@@ -1,4 +1,4 @@
-"""Bad config, everywhere it enters (issue 4, item 1): schema, common.smk and arcmax.study.
+"""Bad config, everywhere it enters : schema, common.smk and arcmax.study.
 
 Each case is a small config under tests/configs/bad/ merged onto config/config.yaml, as a user's
 ``--configfile`` is.  Every case is checked against :func:`arcmax.study.load_study` (what
@@ -79,10 +79,10 @@ CASES = {
     "fit_degrees_empty": ["fit.degrees", "[]", "at least 1"],
     "angles_too_many": ["angles.step", "1e-09", "at most 100000"],
     "power_p_too_small": ["p", "0.1", "[0.25, 4]"],
-    # Issue 11 §4: names matched in full, and short enough for every path the study writes.
+    # Study names: matched in full, and short enough for every path the study writes.
     "study_newline": ["study = 'nl\\n'", "plain name", "line breaks"],
     "study_too_long": ["240 characters", "'<study>.tar.gz' of 247 bytes", "shorter study name"],
-    # Issue 7 §4: range axes, a beta axis.
+    # Range axes, a beta axis.
     "n_and_beta": ["grid.n = [1.0]", "grid.beta = [1.0]", "exactly one of them"],
     "beta_axis_too_large": ["grid.beta = [1000000000000.0]", "must be <=", "BETA_MAX"],
     "beta_axis_overflow": ["grid.beta = 1.0", "v0 = 1e-200", "not a finite positive number"],
@@ -97,11 +97,11 @@ CASES = {
     "axis_scalar": ["grid.n = 1.0", "a list of values or a range {start, stop, num, scale}"],
     "grid_too_many_points": ["grid: 2000000 points", "at most 1000000"],
     "list_rounds_to_duplicates": ["grid.n = [0.3, 0.30000000000000004]", "both 0.3"],
-    # Issue 12 §5: a study file's grid is its own (no axis inherited from config/config.yaml).
+    # A study file's grid is its own (no axis inherited from config/config.yaml).
     "grid_without_v0": ["grid.v0 is missing", "v0 > 0"],
     "grid_and_sheet": ["grid_sheet = 'tests/configs/sheets/good.tsv'", "grid = {", "one of them"],
     "featured_n_and_beta": ["plots.featured = {n: 1.0, beta: 1.0, v0: 1.0}", "exactly one"],
-    # Issue 11 §4: angles that the 12-digit spelling cannot tell apart.
+    # Angles that the 12-digit spelling cannot tell apart.
     "angles_round_to_duplicates": ["angles.step = 1e-11", "both 45.0", "step >= 1e-10"],
     # Inputs with no effect, refused as the CLI and the sheet's p on a linear row are.
     "p_without_power": ["grid.p = [1.5, 3.0]", "(linear, quadratic)", "add model 'power'"],
@@ -282,7 +282,7 @@ def test_angle_grid_closes_on_stop() -> None:
 
 def test_schema_documents_every_key() -> None:
     """Every key of the schema, at every depth (range keys too), has a type and a description;
-    every range key's default and bounds are stated (STYLE.md §1, issue 7 §4)."""
+    every range key's default and bounds are stated (tests/README.md)."""
     schema = yaml.safe_load(SCHEMA.read_text())
 
     def walk(node: dict, path: str) -> None:
@@ -424,7 +424,7 @@ def test_n_grid_beyond_the_engine_range_names_the_worst_point() -> None:
 
 
 def test_sheet_with_an_n_per_model_features_every_model() -> None:
-    """Issue 12 §2: the natural sheet (n differs by model) draws every model's figures."""
+    """The natural sheet (n differs by model) draws every model's figures."""
     warnings: list[str] = []
     config = yaml.safe_load((CONFIGS / "sheet_per_model.yaml").read_text())
     study = load_study(
@@ -467,7 +467,7 @@ def test_vacuum_only_study_warns_that_single_point_figures_are_not_drawn() -> No
 
 
 def test_study_file_grid_replaces_the_default_grid() -> None:
-    """Issue 12 §5: no grid axis is inherited; other keys are, and are reported."""
+    """No grid axis is inherited; other keys are, and are reported."""
     from snakemake.utils import update_config
 
     base = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
@@ -591,7 +591,7 @@ def test_yaml_syntax_error_in_default_config_stops_snakemake_with_file_and_line(
 
 
 def test_angle_hints_offer_allowed_values() -> None:
-    """Issue 11 §4: a hinted step is allowed; hinted stops lie in (0, 90]."""
+    """A hinted step is allowed; hinted stops lie in (0, 90]."""
     with pytest.raises(ConfigError) as info:
         angle_grid_deg(1.0, 1.000001, 1e-11)
     hint = float(re.search(r"use a step >= ([0-9.e+-]+)\)", str(info.value)).group(1))
@@ -614,7 +614,7 @@ def test_the_size_line_counts_in_the_singular_too() -> None:
 
 
 def test_a_range_study_dry_runs_and_prints_its_size_once(tmp_path) -> None:
-    """Issue 7 §4: the size before any job, once, also in a dry run; the DAG builds."""
+    """The size before any job, once, also in a dry run; the DAG builds."""
     project = make_project(tmp_path / "p")
     done = run_snakemake(project, "-n", "--cores", "2", configfile="tests/configs/ranges.yaml")
     output = done.stdout + done.stderr

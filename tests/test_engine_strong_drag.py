@@ -1,4 +1,4 @@
-"""The promise at the strong-drag end, beta up to ``BETA_MAX = 1e6`` (issue 9).
+"""The promise at the strong-drag end, beta up to ``BETA_MAX = 1e6``.
 
 Every model against the z-form mpmath reference (:func:`mp_reference.mp_flight_z`, 40 digits,
 a fall of up to ~1e12 in ``z`` done in its own variable) and the vertical throw against

@@ -5,7 +5,8 @@ The paper (../shared/reference/paper.md, Sect. 2, Figure 9) fits
 0.01 pi to 0.45 pi in steps of 0.005 pi) and prints a = 0.0267161, b = 1.64468, c = -1.43487,
 d = 0.406906, and 56.73 degrees for the fitted maximum.
 
-What the tests establish (kind 2 of STYLE.md §3: published values at their printed precision):
+What the tests establish (strength 2, tests/README.md: published values at their printed
+precision):
 
 * From the engine's arc lengths (exact to ~1e-12), the cubic gives c = -1.43487 and 56.73
   degrees exactly at the paper's precision, but a = 0.0267165, b = 1.64467, d = 0.406905: the
@@ -54,7 +55,7 @@ def _printed(value: float, decimals: int) -> float:
 
 
 def test_paper_grid_has_89_angles_from_1_8_to_81_degrees() -> None:
-    """Kind 1: the config's 1.8:81:0.9 degree grid is the paper's 0.01 pi..0.45 pi grid."""
+    """Strength 1: the config's 1.8:81:0.9 degree grid is the paper's 0.01 pi..0.45 pi grid."""
     from arcmax.study import angle_grid_deg
 
     degrees = np.array(angle_grid_deg(1.8, 81.0, 0.9))
@@ -65,7 +66,7 @@ def test_paper_grid_has_89_angles_from_1_8_to_81_degrees() -> None:
 
 
 def test_paper_cubic_c_and_fitted_angle(paper_sweep) -> None:
-    """Kind 2: c = -1.43487 and the fitted maximum 56.73 deg, at the paper's precision."""
+    """Strength 2: c = -1.43487 and the fitted maximum 56.73 deg, at the paper's precision."""
     theta, arc = paper_sweep
     fit = fit_polynomial(theta, arc, 3)
     value, decimals = PAPER_CUBIC["c"]
@@ -74,7 +75,7 @@ def test_paper_cubic_c_and_fitted_angle(paper_sweep) -> None:
 
 
 def test_paper_inset_is_within_its_data_error(paper_sweep) -> None:
-    """Kind 2: the paper's inset rows against the exact sweep; three match to the digit.
+    """Strength 2: the paper's inset rows against the exact sweep; three match to the digit.
 
     The row at 1.03672 rad is 1.0e-6 m off (0.646787 printed, 0.6467880 exact): the size of
     the paper's data error, which is what moves the last digits of its cubic.
@@ -94,7 +95,7 @@ def test_paper_inset_is_within_its_data_error(paper_sweep) -> None:
 
 
 def test_paper_cubic_all_digits(paper_sweep) -> None:
-    """Kind 2: all four printed coefficients and 56.73 deg, from data the paper cannot tell apart.
+    """Strength 2: the printed coefficients and 56.73 deg, from data the paper cannot tell apart.
 
     Finds the smallest max-norm change of the exact arc lengths whose least-squares cubic
     prints as the paper's (a linear programme: the fit is linear in the data).  It is 1.3e-7 m,
@@ -132,7 +133,7 @@ def test_paper_cubic_all_digits(paper_sweep) -> None:
 
 
 def test_exact_data_cubic_regression(paper_sweep) -> None:
-    """Kind 5 (regression): the cubic of the exact sweep, to 1e-9."""
+    """Strength 5 (regression): the cubic of the exact sweep, to 1e-9."""
     theta, arc = paper_sweep
     fit = fit_polynomial(theta, arc, 3)
     np.testing.assert_allclose(
@@ -142,7 +143,7 @@ def test_exact_data_cubic_regression(paper_sweep) -> None:
 
 
 def test_recovers_an_exact_polynomial() -> None:
-    """Kind 1: data from a known polynomial give back its coefficients and maximum."""
+    """Strength 1: data from a known polynomial give back its coefficients and maximum."""
     theta = np.linspace(0.05, 1.5, 60)
     true = Polynomial([0.1, 2.0, -1.5, 0.2, 0.05])
     fit = fit_polynomial(theta, true(theta), 4)
@@ -155,7 +156,7 @@ def test_recovers_an_exact_polynomial() -> None:
 
 
 def test_no_maximum_inside_the_range_is_nan() -> None:
-    """Kind 1: a monotonic fit has no maximum inside the swept range."""
+    """Strength 1: a monotonic fit has no maximum inside the swept range."""
     theta = np.linspace(0.1, 1.0, 20)
     fit = fit_polynomial(theta, 3.0 * theta + 1.0, 3)
     assert np.isnan(fit.theta_max_rad)
@@ -170,7 +171,7 @@ def test_bad_degree_raises(degree) -> None:
 
 
 def test_well_conditioned_at_degree_8(paper_sweep) -> None:
-    """Kind 3: the degree-8 fit's residual is at the level of its truncation, not rounding."""
+    """Strength 3: the degree-8 fit's residual is at the level of its truncation, not rounding."""
     theta, arc = paper_sweep
     fit = fit_polynomial(theta, arc, 8)
     assert fit.rms_residual < 1e-5

@@ -1,7 +1,7 @@
-"""The models table (issue 10): every copy of the drag models is derived from it or checked.
+"""The models table: every copy of the drag models is derived from it or checked.
 
 What a new model of :data:`arcmax.models.DRAG_MODELS` needs beyond its row is written in the
-README ("Adding a drag model"); these tests are what fails when a copy has drifted.
+docs/how-to/add-drag-model.md; these tests are what fails when a copy has drifted.
 """
 
 from __future__ import annotations
@@ -66,8 +66,8 @@ def test_params_and_cli_read_the_table() -> None:
 
 def test_table_facts() -> None:
     """Exact: the paper's models and power-law drag, with the facts the grid and the
-    validation derive from each row (a new row may follow them; README, "Adding a drag
-    model")."""
+    validation derive from each row (a new row may follow them;
+    docs/how-to/add-drag-model.md)."""
     paper = {"vacuum": 0.0, "linear": 1.0, "quadratic": 2.0, "power": None}
     assert list(MODELS)[:3] == ["vacuum", "linear", "quadratic"] and MODELS[-1] == "power"
     assert {m: models.MODEL_EXPONENTS[m] for m in paper} == paper

@@ -1,6 +1,6 @@
-"""The batched optimum against arcmax 0.1's per-point algorithm (strength 2: a second method).
+"""The batched optimum against a per-point algorithm (strength 3: a second method).
 
-:mod:`optimum_reference` keeps the old scalar optimiser verbatim (a 0.5-degree bracket grid,
+:mod:`optimum_reference` keeps a scalar optimiser, one point at a time (a 0.5-degree bracket grid,
 Brent per point, the near-vertical golden section and flat width).  The batched optimiser must
 find the same angles and uncertainties, with the built-in bracket grid and with a caller's
 sweep, over random points of every model, including the near-vertical cases (linear drag with

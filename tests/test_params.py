@@ -119,9 +119,9 @@ def test_trajectory_lands_where_the_sweep_says():
         )
 
 
-# Issue 11 section 3: extreme scales are refused at the door with the supported range, never
-# a silent wrong number (v0 = 1e-170 gave theta* = 0.5 deg and L = 0; 1e200 an OverflowError;
-# g <= 1e-320 and v0 = 1.3e154 internal "no sign change" messages).
+# Extreme scales are refused at the door with the supported range, never a silent wrong
+# number (unchecked, v0 = 1e-170 gives theta* = 0.5 deg and L = 0, 1e200 an OverflowError,
+# and g <= 1e-320 or v0 = 1.3e154 internal "no sign change" messages).
 @pytest.mark.parametrize(
     ("model", "kwargs", "shown"),
     [
@@ -177,7 +177,7 @@ def test_negligible_drag_is_the_vacuum():
     np.testing.assert_allclose(near["arc_length"], vacuum["arc_length"], rtol=1e-15)
 
 
-# Issue 11 section 4: acceptance is consistent, real numbers only.
+# Acceptance is consistent, real numbers only.
 NOT_REAL = [
     "0.5",
     True,

@@ -106,7 +106,7 @@ def test_vacuum_limit_of_weak_drag(beta, v0, g):
 
 
 def test_power_law_fine_sweep_in_p_with_strong_drag():
-    # Issue 11: 22 valid power-law inputs with p < 0.7 crashed ("descent did not land").  Every
+    # Valid power-law inputs with p < 0.7 land only through the exact terminal tail.  Every
     # p on a 0.01 grid over the promised range, strong drag (beta 10, 1000 and the largest
     # promised), grazing to vertical angles, all pairs of one p in one vectorised call.
     from arcmax.engine import dimensionless_flights

@@ -1,4 +1,4 @@
-"""Second attack on the release candidate: each case failed before its fix (kind 1 and 3:
+"""Second attack on the release candidate: each case failed before its fix (strength 1 and 3:
 closed forms and an independent step count; the rest are refusals with a clear message)."""
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ def test_angles_in_degrees_below_the_smallest_are_refused(capsys) -> None:
         arcmax.sweep("linear", theta_deg=["30"], n=1.0)
     assert main(["sweep", "--model", "quadratic", "--n", "1", "--angles", "1e-300"]) == 2
     assert "at least 1e-100 radians" in capsys.readouterr().err
-    # Just above the smallest angle the small-angle limit L/theta -> 2 v0^2/g holds (kind 1).
+    # Just above the smallest angle the small-angle limit L/theta -> 2 v0^2/g holds (strength 1).
     smallest = math.degrees(THETA_MIN_RAD) * 2
     frame = arcmax.sweep("quadratic", theta_deg=[smallest], n=1.0)
     assert frame["arc_length"][0] / frame["theta_rad"][0] == pytest.approx(2.0, rel=1e-12)

@@ -1,4 +1,4 @@
-"""Dependencies run one way (issue 10): workflow -> scripts -> API -> core.
+"""Dependencies run one way: workflow -> scripts -> API -> core.
 
 Checked two ways: by parsing every import of the core's modules (``ast``, so that an import
 inside a function counts too), and by importing a module in a fresh interpreter and listing

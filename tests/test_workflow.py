@@ -2,7 +2,7 @@
 
 The study (tests/configs/small.yaml) sweeps the paper's angle grid, 1.8 to 81 degrees by 0.9,
 for vacuum, linear, quadratic and power (p = 1.5) drag at n = v0 = g = 1.
-Published values (kind 2) are the paper's: vacuum 56.4658 degrees (its 56.46, to the engine's
+Published values (strength 2) are the paper's: vacuum 56.4658 degrees (its 56.46, to the engine's
 precision), linear 60.2995 refined and 60.30 on the grid, the cubic's 56.73 degrees.
 """
 
@@ -107,7 +107,7 @@ def test_every_rule_logged(small_run: Path) -> None:
 
 
 def test_maxima_columns_and_paper_numbers(small_results: Path) -> None:
-    """Kind 2: the paper's maximising angles, from the maxima table."""
+    """Strength 2: the paper's maximising angles, from the maxima table."""
     maxima = pd.read_parquet(small_results / "maxima.parquet")
     assert list(maxima.columns) == [
         *MAXIMA_COLUMNS,

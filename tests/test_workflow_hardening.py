@@ -1,4 +1,4 @@
-"""Hardening of the pipeline (issue 4): determinism, interruption, reruns, restore, locking.
+"""Hardening of the pipeline: determinism, interruption, reruns, restore, locking.
 
 Every test runs the real workflow (tests/configs/small.yaml) in its own copy of the project and
 compares its files with those of the session's uninterrupted run (``small_run``).
@@ -223,7 +223,7 @@ def test_restored_archive_is_not_recomputed(tmp_path: Path, small_run: Path) -> 
     assert {k: v for k, v in restored.items() if k in original} == original
 
 
-# --- sharded studies (issue 7) and a dataset that is exactly its grid (issue 11) -------------
+# --- sharded studies and a dataset that is exactly its grid ---------------------------------
 
 SHARDS_CONFIG = "tests/configs/shards.yaml"
 
@@ -344,7 +344,7 @@ def test_dag_of_a_large_study_has_few_jobs() -> None:
 
 
 def test_shrunk_grid_leaves_no_stale_outputs(shards_copy: Path) -> None:
-    """Rerun under the same name without quadratic and on a shorter angle grid (issue 11)."""
+    """Rerun under the same name without quadratic and on a shorter angle grid."""
     config = yaml.safe_load((shards_copy / SHARDS_CONFIG).read_text())
     config["grid"]["model"] = ["vacuum", "linear"]
     config["angles"]["stop"] = 60.0

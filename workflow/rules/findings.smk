@@ -1,4 +1,4 @@
-# The Findings section (issue 9): weak-drag law, strong-drag asymptotics, range beside arc
+# The Findings section: weak-drag law, strong-drag asymptotics, range beside arc
 # length, fit convergence and the theta*(p, beta) formula, from the study's maxima and the
 # engine; part of every study's default targets and archive (common.smk: get_findings).
 

@@ -1,4 +1,4 @@
-"""Write the study's Findings section (issue 9) from its maxima table and the engine."""
+"""Write the study's Findings section from its maxima table and the engine."""
 
 
 def main(smk) -> None:

@@ -1,4 +1,4 @@
-"""Results beyond the paper, computed from the engine (issue 9).
+"""Results beyond the paper, computed from the engine: the Findings.
 
 - :mod:`arcmax.science.weak_drag`: the first-order weak-drag law ``theta* = theta0 + c1(p) beta``
   by perturbation of the vacuum flight, ``c2(p)`` from the engine, and the critical exponent(s)

@@ -172,8 +172,8 @@ def _fit(p, beta, theta):
     ps, lines = _saturation_line(p, beta, theta)
     c_l = C.chebfit(_x(ps, P_LIMITS[0], P_SPLIT), lines, L_DEGREE)
     # Each piece is fitted on its closed p interval: the points at P_SPLIT itself belong to
-    # both, so that neither piece extrapolates toward the split (the low piece had been
-    # fitted up to the map's last p below it, and was off by up to 0.46 deg near p = 1.49).
+    # both, so that neither piece extrapolates toward the split (a low piece fitted only up
+    # to the map's last p below the split is off by up to 0.46 deg near p = 1.49).
     low = p <= P_SPLIT
     lb, big_l, y = _low_variables(c_l, p[low], beta[low])
     keep = lb <= big_l

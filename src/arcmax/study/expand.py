@@ -25,7 +25,7 @@ SHEET_COLUMNS = ("model", "n", "v0", "p")
 
 
 #: Most grid points a study may hold: ten times the largest study the pipeline is sized for
-#: (10^5 points, issue 7), and it stops a typo in a range's ``num`` before any point is built.
+#: (10^5 points), and it stops a typo in a range's ``num`` before any point is built.
 MAX_GRID_POINTS = 1_000_000
 
 

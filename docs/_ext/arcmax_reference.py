@@ -71,6 +71,7 @@ class _Generated(SphinxDirective):
 
     def run(self) -> list[nodes.Node]:
         node = nodes.container()
+        self.env.note_dependency(__file__)  # a page changes when its generator does
         source = self.get_source_info()[0]
         content = StringList(self.lines(), source=source)
         nested_parse_with_titles(self.state, content, node)
@@ -350,7 +351,7 @@ def _pipeline_table(record: dict) -> list[str]:
         rows.append(
             [
                 r["study"],
-                _fmt(r.get("points"), ",d") if r.get("points") else "3",
+                _fmt(r.get("points"), ",d") if r.get("points") else "the paper's",
                 str(r["jobs"].get("total", "n/a")),
                 _fmt(r["dry_run_s"], ".1f"),
                 _fmt(r["wall_s"], ".1f"),

@@ -23,7 +23,35 @@ SLOW_MODULES = frozenset(
 )
 
 
+#: Single slow tests in the other modules (``module::function``, every parametrisation): the
+#: ones that run Snakemake, and the few against high-precision references (mpmath at 40
+#: digits, DOP853 at rtol 1e-13) or at 10^5 points that take seconds each.
+SLOW_TESTS = frozenset(
+    {
+        "test_config_validation::test_bad_config_stops_snakemake_with_one_message",
+        "test_config_validation::test_yaml_key_given_twice_in_a_study_file_stops_snakemake",
+        "test_config_validation::test_yaml_syntax_error_in_default_config_stops_snakemake_with_file_and_line",
+        "test_config_validation::test_a_range_study_dry_runs_and_prints_its_size_once",
+        "test_uncertainty::test_uncertainty_bounds_the_error",
+        "test_uncertainty::test_near_the_vertical_the_optimum_holds_its_accuracy",
+        "test_accuracy::test_against_mpmath",
+        "test_accuracy::test_repaired_power_points_against_mpmath",
+        "test_accuracy::test_optimum_angle_against_reference",
+        "test_engine_strong_drag::test_strong_drag_against_mpmath",
+        "test_optimum_batched::test_the_two_pass_bracket_finds_the_whole_grids_argmax",
+        "test_plots::test_trajectory_figures_have_no_blank_bands_and_keep_their_panels",
+        "test_plots::test_summary_figures_at_1e5_points_are_fast_and_legible",
+        "test_plots::test_fig4_wraps_into_at_most_three_columns_and_keeps_its_title",
+        "test_reliability_round2::test_a_path_beyond_the_step_budget_is_refused_with_a_message",
+    }
+)
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     for item in items:
-        if item.module is not None and item.module.__name__.rpartition(".")[2] in SLOW_MODULES:
+        if item.module is None:
+            continue
+        module = item.module.__name__.rpartition(".")[2]
+        name = getattr(item, "originalname", item.name)
+        if module in SLOW_MODULES or f"{module}::{name}" in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)

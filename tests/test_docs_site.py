@@ -67,8 +67,9 @@ def _newest_source() -> float:
 
 @pytest.fixture(scope="module")
 def site() -> Path:
-    index = SITE / "index.html"
-    if index.exists() and index.stat().st_mtime >= _newest_source():
+    # Sphinx rewrites its environment at every build, and only the pages that changed.
+    stamp = SITE / ".doctrees" / "environment.pickle"
+    if stamp.exists() and stamp.stat().st_mtime >= _newest_source():
         return SITE
     pytest.importorskip("sphinx", reason="the docs group: uv run --group docs pytest")
     command = [sys.executable, "-m", "sphinx", "-W", "-n", "-b", "html", "docs", str(SITE)]

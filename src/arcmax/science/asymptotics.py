@@ -2,25 +2,14 @@ r"""Strong drag: where the optimum goes as ``beta -> infinity``, and how fast.
 
 Units ``v0 = g = 1``; ``delta = 90 deg - theta``; ``delta* = 90 deg - theta*``.
 
-The near-vertical law
----------------------
-``L(theta)`` is even about the vertical.  Launched at ``delta`` off it, the projectile rises
-almost vertically; its horizontal speed ``u = delta U(t)`` obeys, to first order,
-``du/dt = -beta |w|^(p-1) u`` along the vertical flight ``w(t)``, so at the apex
-
-.. math:: U_a = \exp\Big(-\beta\int_0^1 \frac{w^{p-1}\,dw}{1 + \beta w^p}\Big)
-    = (1 + \beta)^{-1/p}.
-
-Near the apex the speed ``sqrt(u^2 + w^2)`` with ``w ~ -(t - t_a)`` gives the arc length a
-term ``u_a^2 ln(1/u_a)``: the only non-analytic one.  Hence
+The near-vertical law (derived in ``docs/explanation/derivations.md``): with the apex speed
+``U_a = (1 + beta)^(-1/p)`` in closed form,
 
 .. math:: L(\tfrac{\pi}{2} - \delta) - L(\tfrac{\pi}{2})
     = \delta^2\left[U_a^2 \ln\tfrac{1}{\delta} + C(\beta)\right] + O(\delta^4 \ln\delta),
 
 (vacuum: ``U_a = 1``, ``C = ln 2 - 1/2``), and where ``C < 0`` the maximum sits at
-
-.. math:: \delta^* = \exp\left(C(\beta)\,(1+\beta)^{2/p} - \tfrac12\right)
-    \qquad (\delta^* \ll 1).
+``delta* = exp(C(beta) (1 + beta)^(2/p) - 1/2)`` (``delta* << 1``).
 
 ``C(beta)`` is read off the engine's ``L`` at ``delta = 1e-5 .. 3e-3`` rad, where the
 difference ``L(delta) - L(90)`` is resolved to ~1e-9 of itself (:func:`near_vertical`); the
@@ -28,20 +17,9 @@ fitted ``U_a^2`` is checked against the closed form.  The law then gives ``theta
 the maximum is flatter than double precision resolves (``delta*`` below ~1e-7 degrees), and
 agrees with the engine's ``theta*`` where both are resolved (the tests).
 
-Rates
------
-The exponent ``E = ln delta* = C (1+beta)^(2/p) - 1/2`` measures the drag-dominated straight
-run against the turn at the apex.  The run, in units of the terminal-speed length
-``v_t^2/g = beta^(-2/p)``, is ``R = int v dv /(beta v^p) / v_t^2 ~ beta^(2/p - 1)/(2 - p)``:
-
-- ``p < 2``: ``theta* -> 90`` with ``ln delta* ~ -a beta^gamma``, ``gamma = 2/p - 1``: faster
-  than exponential for ``p < 1``, exponential for ``p = 1``, stretched exponential for
-  ``1 < p < 2``;
-- ``p = 2``: ``R ~ ln(beta)/2``, so ``delta*`` falls as a power of beta (``theta* -> 90``
-  slowly: still 83.44 degrees at ``beta = 1000``);
-- ``p > 2``: the run stays finite (a launch at infinite speed travels a finite distance), so
-  ``theta*`` tends to a limit ``theta_inf(p) < 90``, approached as ``beta^-(1 - 2/p)`` (the
-  part of the run at speeds above ``v0`` that the infinite-speed limit adds).
+The rates: for ``p < 2``, ``theta* -> 90`` with ``ln delta* ~ -a beta^gamma``,
+``gamma = 2/p - 1``; at ``p = 2``, ``delta*`` falls as a power of beta; for ``p > 2``,
+``theta*`` tends to a limit ``theta_inf(p) < 90``, approached as ``beta^-(1 - 2/p)``.
 
 :func:`strong_drag_law` fits these laws, with ``gamma`` free, and reports the constants with
 uncertainties (least-squares standard errors, and the change when the lower half of the fit

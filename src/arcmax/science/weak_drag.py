@@ -7,34 +7,17 @@ For small drag number ``beta = n v0^p / g`` the optimum expands as
 with :math:`\theta_0 = 56.4658^\circ` the vacuum optimum (the root of
 :math:`\sin\theta\,\operatorname{artanh}\sin\theta = 1`).
 
-Derivation of ``c1`` (units ``v0 = g = 1``; ``s = sin(theta)``, ``c = cos(theta)``)
---------------------------------------------------------------------------------------
-Write the velocity as ``v = v0(t) + beta v1(t)``, with the vacuum flight
-``v0(t) = (c, s - t)`` of duration ``T0 = 2 s`` and ``v1' = -|v0|^(p-1) v0``, ``v1(0) = 0``
-(drag evaluated along the parabola).  The arc length ``L = int_0^T |v| dt`` changes by
-
-.. math:: L_1 = \int_0^{T_0} \hat v_0\cdot v_1\,dt + |v_0(T_0)|\,T_1,
-   \qquad T_1 = y_1(T_0)/s,
-
-where ``T1`` is the shift of the landing time (from ``y(T) = 0``; ``|v0(T0)| = 1``).  Swapping
-the order of the double integrals, the time integral of the unit tangent ``v0_hat`` is
-elementary (``int c/V dt`` is an ``asinh``, ``int u/V dt`` is ``V``, with ``u = s - t`` and
-``V = sqrt(c^2 + u^2)``), and the terms odd in ``u`` cancel over the symmetric flight.  With
-``u = s x`` what is left is **one** integral,
+Method (units ``v0 = g = 1``; ``s = sin(theta)``, ``c = cos(theta)``; the derivation is in
+the documentation, ``docs/explanation/derivations.md``): first-order perturbation of the
+vacuum flight along the parabola reduces the change of the arc length to one integral,
 
 .. math:: L_1(\theta) = -2 s \int_0^1 A^{q} B \,dx, \quad A = c^2 + s^2 x^2,
-   \quad B = c^2 \operatorname{artanh} s + s x^2, \quad q = (p - 1)/2 .
+   \quad B = c^2 \operatorname{artanh} s + s x^2, \quad q = (p - 1)/2,
 
-The maximum of ``L0 + beta L1`` moves by ``c1 = -L1'(theta0) / L0''(theta0)``; in vacuum
-``L0 = s + c^2 artanh s`` and ``L0''(theta0) = -2 / s0``, so ``c1 = s0 L1'(theta0) / 2``
-(radians), with
-
-.. math:: L_1' = -2c\int_0^1 A^q B\,dx
-   - 2s\int_0^1 \left[q A^{q-1} A_\theta B + A^q B_\theta\right] dx,
-
-``A_theta = -2 s c (1 - x^2)`` and ``B_theta = c (1 + x^2) - 2 s c artanh s``.  The integrands
-are smooth (``A >= c^2 > 0``), so Gauss-Legendre quadrature converges geometrically; at
-:data:`GAUSS_NODES` nodes the result is exact to rounding (checked against twice the nodes).
+and the maximum of ``L0 + beta L1`` moves by ``c1 = s0 L1'(theta0) / 2`` (radians).  The
+integrands are smooth (``A >= c^2 > 0``), so Gauss-Legendre quadrature converges
+geometrically; at :data:`GAUSS_NODES` nodes the result is exact to rounding (checked against
+twice the nodes).
 
 ``c2`` needs the second-order flight; it is taken from the engine instead
 (:func:`engine_coefficients`): Richardson extrapolation of ``(theta*(beta) - theta0 - c1 beta)

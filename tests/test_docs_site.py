@@ -59,7 +59,8 @@ def _newest_source() -> float:
     for source in SOURCES:
         files = [source] if source.is_file() else source.rglob("*")
         for path in files:
-            if "_build" in path.parts or "auto_examples" in path.parts or not path.is_file():
+            skip = {"_build", "auto_examples", "__pycache__"}
+            if skip.intersection(path.parts) or not path.is_file():
                 continue
             newest = max(newest, path.stat().st_mtime)
     return newest

@@ -1,4 +1,4 @@
-"""Optimum benchmark: the batched optimum against a 180-angle sweep and the old scalar loop.
+"""Optimum benchmark: the batched optimum against a 180-angle sweep and a scalar loop.
 
 Run as ``uv run python benchmarks/optimum.py`` (the lead, on a quiet machine) or with
 ``--small`` (fewer points, one repetition: a minute or so on a busy 2-core machine; it writes
@@ -11,7 +11,7 @@ per point of
   :func:`arcmax.sweep_arrays` call per point, as the pipeline computes it;
 - ``batched``: :func:`arcmax.optima` over all points, built-in bracket grid;
 - ``batched_sweep``: the same, bracketed by the sweep's angles and arc lengths;
-- ``scalar``: arcmax 0.1's per-point optimiser (``tests/optimum_reference.py``), on a subset;
+- ``scalar``: a per-point scalar optimiser (``tests/optimum_reference.py``), on a subset;
 
 and the largest difference in ``theta*`` between the batched and the scalar optimiser on that
 subset, over the points whose maximum is resolved (uncertainty < 1e-8 degrees) and over the
@@ -34,6 +34,7 @@ import arcmax
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from optimum_reference import reference_optimum
+from provenance import provenance
 
 CASES = [("vacuum", None), ("linear", None), ("quadratic", None), ("power", 0.5), ("power", 1.5)]
 ANGLES = np.radians(np.arange(0.5, 90.01, 0.5))  # 180 angles
@@ -104,6 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         " would overwrite it)",
     )
     args = parser.parse_args(argv)
+    started = provenance(None if argv is None else [sys.argv[0], *argv])
     points = args.points or (100 if args.small else 1000)
     repeat = args.repeat or (1 if args.small else 3)
     scalar_points = min(points, 20 if args.small else 100)
@@ -127,6 +129,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     result = {
         "benchmark": "optimum",
+        "provenance": started,
         "small": args.small,
         "points": points,
         "repeat": repeat,

@@ -15,6 +15,7 @@ SLOW_MODULES = frozenset(
         "test_cluster",
         "test_cluster_env",
         "test_crate",
+        "test_deploy",
         "test_docs_site",
         "test_report",
         "test_workflow",
@@ -43,6 +44,14 @@ SLOW_TESTS = frozenset(
         "test_plots::test_summary_figures_at_1e5_points_are_fast_and_legible",
         "test_plots::test_fig4_wraps_into_at_most_three_columns_and_keeps_its_title",
         "test_reliability_round2::test_a_path_beyond_the_step_budget_is_refused_with_a_message",
+        "test_reruns::test_engine_changes_and_version_bumps_rerun_the_shards",
+        "test_run_environment::test_a_clone_whose_interpreter_path_has_a_space_stops_before_any_job",
+        "test_run_environment::test_a_working_directory_without_config_says_why",
+        "test_study_ownership::test_a_study_file_without_a_name_never_touches_the_default_study",
+        "test_study_ownership::test_another_study_file_under_the_same_name_is_refused_then_overwrites",
+        "test_study_ownership::test_the_same_study_file_edited_keeps_its_folder",
+        "test_study_ownership::test_a_target_of_another_study_is_refused",
+        "test_study_ownership::test_the_refusal_names_the_other_studys_file",
     }
 )
 

@@ -421,19 +421,32 @@ def test_a_copied_shard_is_refused_naming_the_file(shards_copy: Path) -> None:
 def test_restore_then_config_change_never_archives_a_mismatch(
     tmp_path: Path, small_run: Path, change: dict
 ) -> None:
-    """Restore the archive, change the config: `--touch` refuses, naming the files, and the
-    archive build refuses as well (the data are never blessed under the new config)."""
+    """Restore the archive, change the config: the data are never blessed under the new
+    config.  Unpacked, the folder has no owner record, and its data are another grid's: every
+    run of the changed config is refused before any job, naming a shard; told to overwrite,
+    `--touch` still refuses, naming the files, and the archive is either recomputed (and
+    verifies) or refused by the archive build."""
     project = make_project(tmp_path / "fresh")
     (project / "results").mkdir()
     with tarfile.open(_results(small_run) / "small.tar.gz") as tar:
         tar.extractall(project / "results", filter="data")
     config = _write_config(project, change)
-    touched = run_snakemake(project, "--cores", "2", "--touch", configfile=config)
+    for args in (("--touch",), ("archive",)):
+        done = run_snakemake(project, "--cores", "2", *args, configfile=config)
+        assert done.returncode != 0
+        assert (
+            "arcmax: refusing to write into results/small/: results/small holds results of "
+            "another grid: " in done.stderr
+        )
+        assert "/model=linear/shard-0000.parquet: " in done.stderr
+        assert "Traceback" not in done.stderr
+    overwrite = ("--config", "overwrite=true")
+    touched = run_snakemake(project, "--cores", "2", "--touch", *overwrite, configfile=config)
     assert touched.returncode != 0
     assert "refusing --touch" in touched.stderr
     assert "sweeps/model=linear/shard-0000.parquet" in touched.stderr
     assert "Traceback" not in touched.stderr
-    done = run_snakemake(project, "--cores", "2", "archive", configfile=config)
+    done = run_snakemake(project, "--cores", "2", "archive", *overwrite, configfile=config)
     if done.returncode == 0:  # then the data were recomputed: config and data must agree
         from arcmax.data.archive import verify_archive
 

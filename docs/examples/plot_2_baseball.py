@@ -18,21 +18,16 @@ import numpy as np
 import arcmax
 
 G = 9.81  # m/s^2
-RHO = 1.2  # kg/m^3, air at 20 °C
 
-
-# The drag strength of a sphere, computed here from its definition.
-def quadratic_drag_strength(mass, diameter, drag_coefficient, density=RHO):
-    """n = rho C_d A / (2 m), 1/m, for a sphere of this mass (kg) and diameter (m)."""
-    area = np.pi * diameter**2 / 4
-    return density * drag_coefficient * area / (2 * mass)
-
-
-balls = {
-    # mass kg, diameter m, drag coefficient (a smooth sphere's, about 0.3-0.5)
-    "baseball": quadratic_drag_strength(0.145, 0.0737, 0.35),
-    "ping-pong ball": quadratic_drag_strength(0.0027, 0.040, 0.50),
-}
+# The drag strength of each ball from its mass, diameter and drag coefficient
+# (arcmax.PROJECTILES, each with its source), in air of 1.225 kg/m^3.
+balls = {}
+for key in ("baseball", "ping_pong_ball"):
+    ball = arcmax.PROJECTILES[key]
+    balls[key.replace("_", "-")] = arcmax.quadratic_drag_strength(
+        mass=ball.mass, diameter=ball.diameter, drag_coefficient=ball.drag_coefficient
+    )
+    print(f"{ball.name}: {ball.mass} kg, {ball.diameter} m, C_d {ball.drag_coefficient}")
 v0 = 30.0  # m/s, both balls
 
 # %%

@@ -7,7 +7,7 @@ frontal area ``A = pi d^2 / 4``.  Per unit mass this is the quadratic law of arc
 
     n = rho C_d A / (2 m)        [1/m].
 
-:func:`quadratic_drag_strength` computes it; :data:`PROJECTILES` lists example projectiles
+:func:`quadratic_drag_strength` computes it; :data:`~arcmax.PROJECTILES` lists example projectiles
 with the source of each number.  Standard library only.
 """
 
@@ -51,7 +51,7 @@ def quadratic_drag_strength(
         Drag coefficient ``C_d`` (dimensionless, > 0), e.g. about 0.47 for a smooth sphere
         below the drag crisis (Reynolds numbers 1e3 to 2e5).
     air_density : float, default 1.225
-        Density ``rho`` of the air, kg/m^3 (> 0): :data:`AIR_DENSITY`, sea level in the
+        Density ``rho`` of the air, kg/m^3 (> 0): ``AIR_DENSITY``, sea level in the
         International Standard Atmosphere.
 
     Returns
@@ -105,7 +105,7 @@ class Projectile:
     Attributes
     ----------
     name : str
-        Its key in :data:`PROJECTILES` (and the CLI's ``--projectile``).
+        Its key in :data:`~arcmax.PROJECTILES` (and the CLI's ``--projectile``).
     mass : float
         kg.
     diameter : float
@@ -127,7 +127,7 @@ class Projectile:
 
     @property
     def n(self) -> float:
-        """The drag strength in sea-level air (:data:`AIR_DENSITY`), 1/m."""
+        """The drag strength in sea-level air (``arcmax.projectiles.AIR_DENSITY`` (1.225)), 1/m."""
         return quadratic_drag_strength(
             mass=self.mass, diameter=self.diameter, drag_coefficient=self.drag_coefficient
         )
@@ -207,7 +207,7 @@ PROJECTILES: dict[str, Projectile] = {
 
 
 def projectile(name: str) -> Projectile:
-    """The example projectile ``name`` of :data:`PROJECTILES`.
+    """The example projectile ``name`` of :data:`~arcmax.PROJECTILES`.
 
     Raises
     ------

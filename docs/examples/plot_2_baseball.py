@@ -24,10 +24,12 @@ G = 9.81  # m/s^2
 balls = {}
 for key in ("baseball", "ping_pong_ball"):
     ball = arcmax.PROJECTILES[key]
-    balls[key.replace("_", "-")] = arcmax.quadratic_drag_strength(
+    balls[key.replace("_", " ")] = arcmax.quadratic_drag_strength(
         mass=ball.mass, diameter=ball.diameter, drag_coefficient=ball.drag_coefficient
     )
-    print(f"{ball.name}: {ball.mass} kg, {ball.diameter} m, C_d {ball.drag_coefficient}")
+    print(
+        f"{key.replace('_', ' ')}: {ball.mass} kg, {ball.diameter} m, C_d {ball.drag_coefficient}"
+    )
 v0 = 30.0  # m/s, both balls
 
 # %%

@@ -22,27 +22,33 @@ otherwise.  Every flight quantity is then a one-dimensional quadrature in ``z``:
 and the landing ``z_f < 0`` is the root of ``H = \\int_{z_f}^0 v^2 |\\tanh z|\\,dz`` where
 ``H`` is the apex height.
 
-Numerics.  Composite Gauss–Legendre panels, marched panel by panel with every element (angle,
-drag number and exponent) in one array, no loop over angles or points: the elements with
-``p`` exactly 1 or 2 in a group each (closed-form ``q``), all others in one march with ``p``
-per element.  The ascent from ``z0`` down to 0 on panels that grow
+Numerics.  Composite Gauss–Legendre panels, marched panel by panel with the elements (angle,
+drag number and exponent) in arrays, no loop over angles or points: the elements with ``p``
+exactly 1 or 2 in a group each (no ``pow`` in ``(c cosh z)^p`` and ``q^(-1/p)``), all others
+in one march with ``p`` per element, each in blocks of :data:`BLOCK` elements whose node
+arrays stay in cache.  ``q`` at the nodes is the integral of the panel's interpolant of
+``(c cosh z)^p`` (:func:`arcmax.core.quadrature.cumulative_matrix`): that function is
+analytic in ``|Im z| < pi/2`` (entire for p = 1, 2) and grows like ``e^{p z}``, so on panels of
+width :data:`MAX_WIDTH` (narrower for ``p >`` :data:`MAX_GROWTH`) its interpolant with
+:data:`ORDERS` nodes (12 for p = 1, 14 for p = 2, 16 otherwise) is exact to ~1e-15 of the
+panel's integral, and the Gauss rule on the flight integrands (poles at ``Im z = pi/2``,
+Bernstein ``rho ~ 6.4``) to ``rho^(-2 order)``, below rounding.
+The ascent from ``z0`` down to 0 on panels that grow
 geometrically from width ``1/(p beta)`` (the relaxation scale: ``q`` has a branch point
-``1/(p beta)`` beyond ``z0``) up to :data:`MAX_WIDTH`; the descent from 0 until the drop in
-height exceeds ``H``.  In the landing panel the root is found by safeguarded Newton steps,
-each a fresh Gauss rule on ``[a, z]``, so the landing is resolved to relative precision even
-for tiny angles.  Far down the descent (``|z| >= 19``, where ``tanh z = 1`` and ``cosh z =
-e^z/2`` in double precision) the speed is known in closed form,
+``1/(p beta)`` beyond ``z0``) up to the widest; the descent from 0 until the drop in
+height exceeds ``H``.  In the landing panel the root of the interpolant's height balance is
+the first guess (~1e-10 of the width), one fresh Gauss rule on ``[a, z]`` gives the
+integrals there to relative precision, however small ``z - a``, and a second-order Taylor
+step carries them to the root (:func:`_land`).  Far down the descent (``|z| >= 19``, where
+``tanh z = 1`` and ``cosh z = e^z/2`` in double precision) the speed is known in closed form,
 ``v = v_t (1 + kappa e^{-p (z - z_c)})^(-1/p)`` with ``v_t = beta^(-1/p)`` the terminal speed:
 once ``|kappa| <= 0.1`` the rest of the fall, however long (up to ~1e30 in ``z``), is done by
-convergent series and a Newton landing (:func:`_tail`).  An earlier version waited for
-``|v/v_t - 1| < 3e-15`` instead, which ``p < 0.7`` approach only like ``e^{-p z}`` and, with
-the rounding accumulated in ``q``, never reached: the march ran out of panels.
-Integrands are analytic within ``pi/2`` of the real axis, so panels of
-width 1 with 12 (closed-form ``q``) or 20 (quadrature ``q``) nodes reach rounding level.
+convergent series and a Newton landing (:func:`_tail`); ``p < 0.7`` approach ``v_t`` only like
+``e^{-p z}``, and with the rounding accumulated in ``q`` never to rounding level.
 
 Accuracy: relative error below 1e-12 for ``0 < beta <= 1e6``, ``0.25 <= p <= 4`` and
 ``0 < theta < pi/2`` (checked against the DOP853 reference and two mpmath references in the
-tests; measured 1e-14 or better at ``beta = 1e6``).
+tests, ``tests/test_engine_speedpath.py`` over the whole domain; measured 1e-13 or better).
 ``theta = pi/2`` is handled by :mod:`arcmax.core.vertical`.
 """
 
@@ -51,10 +57,14 @@ from __future__ import annotations
 import numpy as np
 
 from arcmax.core.flight import Flight
-from arcmax.core.quadrature import cumulative_matrix, gauss_legendre
+from arcmax.core.quadrature import barycentric_weights, cumulative_matrix, gauss_legendre
 
 #: Largest panel width in z: analytic strip half-width pi/2 gives Bernstein rho ~ 6.4.
 MAX_WIDTH = 1.0
+#: Largest ``p`` times the panel width: the interpolant of ``(c cosh z)^p ~ e^{p z}`` on a
+#: panel of half-width ``h`` has Legendre coefficients ~ ``(p h / 2)^n / n!``, below 1e-15
+#: of the panel's integral for ``p h <= 1.5`` at 16 nodes (``p <= 3`` at width 1).
+MAX_GROWTH = 3.0
 #: Beyond this |z|, tanh z == 1 and sech z < 1.2e-8 in double precision.
 TAIL_Z = 19.0
 #: The analytic tail starts once ``|kappa| = |(v_t/v)^p - 1| <= KAPPA_TAIL`` (beyond
@@ -65,46 +75,82 @@ KAPPA_TAIL = 0.1
 TAIL_TERMS = 30
 #: Newton steps for the tail's landing (monotone convergence, quadratic; a few suffice).
 TAIL_NEWTON = 40
-#: Newton iterations for the landing root (quadratic convergence from a linear guess).
+#: Gauss rules for the landing root at most (one from the interpolant's guess, as a rule).
 NEWTON_STEPS = 60
+#: The landing's Taylor step is taken once ``|dz|`` times the integrands' rate of change is
+#: at most this: the second-order series then leaves ``O(1e-18)`` relative.
+LAND_REACH = 1e-6
+#: Newton steps on the panel's interpolant for the landing's first guess (quadratic
+#: convergence from the linear start between node values, ~1e-2 of the width, to ~1e-10).
+GUESS_STEPS = 3
+#: Elements marched together, at most: a panel's node arrays, ``(order, BLOCK)``, then stay
+#: in a core's cache, and no temporary is large enough for the allocator to map fresh pages.
+BLOCK = 1024
 #: Hard cap on panels per leg: guards against a parameter regime outside the promise.
 MAX_PANELS = 20000
 
 
-class _Panels:
-    """How to integrate ``(c cosh z)^p`` over panels, for elements (rows) marched together.
+#: Gauss–Legendre nodes per panel, by exponent group (1.0, 2.0, or None for every other p).
+ORDERS: dict[float | None, int] = {1.0: 12, 2.0: 14, None: 16}
 
-    ``closed`` is 1.0 or 2.0 for the closed-form integrals of a group of elements all with
-    that exponent, or ``None`` for the Gauss rule, where every element carries its own ``p``.
-    The drag number and the exponent enter through per-element arrays (``pb = p beta`` and
-    ``p``, passed with each panel), so that elements with different ``beta`` and ``p`` share
-    every array operation.
+
+class _Panels:
+    """How to integrate one panel for elements (columns) marched together.
+
+    Node arrays have shape ``(order, k)``: one column per element, so that every per-element
+    factor broadcasts along contiguous rows.  ``closed`` is 1.0 or 2.0 for a group of
+    elements all with that exponent (the integrand of ``q`` and the root ``q^(-1/p)`` then
+    need no ``pow``), or ``None`` for elements each with its own ``p``.
     """
 
     def __init__(self, closed: float | None) -> None:
         self.closed = closed
-        self.order = 12 if closed is not None else 20
-        self.x, self.w = gauss_legendre(self.order)
+        self.order = ORDERS[closed]
+        x, w = gauss_legendre(self.order)
+        self.x = x[:, None]
+        self.w = w
         self.cum = cumulative_matrix(self.order)
+        #: -1, the nodes and 1; barycentric weights of the nodes and of -1 with the nodes.
+        self.ends = np.concatenate([[-1.0], x, [1.0]])
+        self.bary_x = barycentric_weights(x)[:, None]
+        self.bary_f = barycentric_weights(self.ends[:-1])[:, None]
+        self._buffers: dict[tuple[int, int], list[np.ndarray]] = {}
 
-    def inverse_root(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
-        """``q^(-1/p)``, with ``p`` per row of ``q``; the cheaper forms for p = 1 and 2."""
+    def inverse_root(
+        self, q: np.ndarray, p: np.ndarray, out: np.ndarray | None = None
+    ) -> np.ndarray:
+        """``q^(-1/p)``, with ``p`` per element (column); the cheaper forms for p = 1 and 2."""
         if self.closed == 1.0:
-            return 1.0 / q
+            return np.divide(1.0, q, out=out)
         if self.closed == 2.0:
-            return 1.0 / np.sqrt(q)
-        return q ** (-1.0 / p if q.ndim == 1 else -1.0 / p[:, None])
+            root = np.sqrt(q, out=out)
+            return np.divide(1.0, root, out=root)
+        return np.power(q, -1.0 / p, out=out)
 
-    def power_integral(self, c: np.ndarray, d: np.ndarray, m: np.ndarray) -> np.ndarray:
-        """``int_lo^hi (c cosh z)^p dz`` in closed form (p = 1, 2), elementwise.
-
-        Takes the width ``d = hi - lo`` and ``m = hi + lo``: the caller forms ``d`` from the
-        panel's own offsets, since ``hi - lo`` of two node coordinates loses
-        ``log10(|z|/d)`` digits where panels are narrow (strong drag near the launch).
-        """
+    def power(self, u: np.ndarray, p: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """``u^p`` with ``p`` per element (column); ``u`` itself for p = 1."""
         if self.closed == 1.0:
-            return 2.0 * c * np.cosh(0.5 * m) * np.sinh(0.5 * d)
-        return c * c * 0.5 * (d + np.cosh(m) * np.sinh(d))
+            return u
+        if self.closed == 2.0:
+            return np.multiply(u, u, out=out)
+        return np.power(u, p, out=out)
+
+    def scratch(self, k: int, count: int, rows: int | None = None) -> list[np.ndarray]:
+        """``count`` contiguous ``(rows, k)`` work arrays (``rows`` = order by default).
+
+        Views of buffers kept for the life of the instance: a panel writes its node arrays
+        into them (``out=``) rather than allocating.  Freeing a panel's temporaries at once
+        would let the C allocator return their pages to the system, and faulting them in
+        again on the next panel costs more than the arithmetic (measured 3.7-fold on a
+        virtual machine).
+        """
+        rows = self.order if rows is None else rows
+        key = (rows, count)
+        have = self._buffers.get(key)
+        if have is None or have[0].size < rows * k:
+            have = [np.empty(rows * k) for _ in range(count)]
+            self._buffers[key] = have
+        return [buf[: rows * k].reshape(rows, k) for buf in have]
 
     def panel(
         self,
@@ -115,51 +161,61 @@ class _Panels:
         b: np.ndarray,
         q_ref: np.ndarray,
         from_top: bool,
-        cumulative: bool = False,
-    ) -> tuple[np.ndarray, ...]:
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Integrate one panel ``[a, b]`` per element (``p`` and ``pb = p beta`` per element).
 
         ``q`` at a node ``z`` is ``q_ref + p beta I(z, b)`` when ``from_top`` (the ascent,
         ``q_ref = q(b)``) and ``q_ref + p beta I(a, z)`` otherwise (the descent, ``q_ref =
-        q(a)``), with ``I`` the integral of ``(c cosh)^p``.  Returns ``sums`` of shape
-        ``(5, k)``: the integrals of ``v^2, v, v^2 sech z, v^2 |tanh z|`` over the panel and
-        ``q`` at the far end; and ``v`` at the far end (``a`` ascending, ``b`` descending).
-        With ``cumulative``, also the integral of ``v^2 |tanh z|`` from ``a`` to each node
-        and to ``b`` (``(k, order + 1)``, interpolant accuracy), for a first landing guess.
+        q(a)``), with ``I`` the integral of ``(c cosh)^p`` by the panel's interpolant
+        (:func:`cumulative_matrix`).  Returns ``sums`` of shape ``(5, k)``: the integrals of
+        ``v^2, v, v^2 sech z, v^2 tanh z`` over the panel and ``q`` at the far end; ``v`` at
+        the far end (``a`` ascending, ``b`` descending); and ``v^2 tanh z`` at the nodes
+        ``(order, k)``, for the landing's first guess (a work array, valid until the next
+        panel).
+
+        The hyperbolic functions come from one ``expm1``: with ``e = 1 + expm1 z``,
+        ``2 cosh z = e + 1/e`` and ``2 sinh z = expm1(z) (1 + 1/e)`` have no cancellation
+        for ``z >= 0`` (every ``z`` here is ``|z|``), so ``tanh z`` keeps its relative
+        precision down to the smallest angles.
         """
+        k = len(a)
+        z, em, inv, cz, tz, u, f = self.scratch(k, 7)
         half = 0.5 * (b - a)
-        z = (0.5 * (a + b))[:, None] + half[:, None] * self.x[None, :]
-        cz = np.cosh(z)
-        if self.closed is not None:
-            cc = c[:, None]
-            if from_top:  # [z, b]
-                d = half[:, None] * (1.0 - self.x)[None, :]
-                partial = self.power_integral(cc, d, 2.0 * b[:, None] - d)
-            else:  # [a, z]
-                d = half[:, None] * (1.0 + self.x)[None, :]
-                partial = self.power_integral(cc, d, 2.0 * a[:, None] + d)
-            total = self.power_integral(c, 2.0 * half, a + b)
-        else:
-            f = (c[:, None] * cz) ** p[:, None]
-            left = (f @ self.cum.T) * half[:, None]  # int_a^z
-            total = (f @ self.w) * half
-            partial = total[:, None] - left if from_top else left
-        q = q_ref[:, None] + pb[:, None] * partial
-        v = c[:, None] * cz * self.inverse_root(q, p)
-        v2 = v * v
-        sums = np.empty((5, len(a)))
-        sums[0] = (v2 @ self.w) * half
-        sums[1] = (v @ self.w) * half
-        sums[2] = ((v2 / cz) @ self.w) * half
-        dy = v2 * np.abs(np.tanh(z))
-        sums[3] = (dy @ self.w) * half
+        np.multiply(half, self.x, out=z)
+        z += 0.5 * (a + b)
+        np.expm1(z, out=em)
+        np.add(em, 1.0, out=inv)
+        np.divide(1.0, inv, out=inv)
+        np.add(em, inv, out=cz)
+        cz += 1.0
+        cz *= 0.5  # cosh z
+        np.multiply(em, inv, out=tz)
+        tz += em
+        tz *= 0.5
+        tz /= cz  # tanh z
+        np.multiply(cz, c, out=u)
+        f = self.power(u, p, out=f)
+        total = (self.w @ f) * half
+        q = np.matmul(self.cum, f, out=z)  # int_a^z at the nodes, in local units
+        q *= half
+        if from_top:
+            np.subtract(total, q, out=q)
+        q *= pb
+        q += q_ref
+        v = self.inverse_root(q, p, out=em)
+        v *= u
+        v2 = np.multiply(v, v, out=inv)
+        sums = np.empty((5, k))
+        sums[0] = self.w @ v2
+        sums[1] = self.w @ v
+        sums[2] = self.w @ np.divide(v2, cz, out=f)
+        dy = np.multiply(v2, tz, out=u)
+        sums[3] = self.w @ dy
+        sums[:4] *= half
         sums[4] = q_ref + pb * total
         far = a if from_top else b
         v_far = c * np.cosh(far) * self.inverse_root(sums[4], p)
-        if not cumulative:
-            return sums, v_far
-        drop_nodes = np.concatenate([(dy @ self.cum.T) * half[:, None], sums[3][:, None]], axis=1)
-        return sums, v_far, drop_nodes
+        return sums, v_far, dy
 
 
 def _ascent(
@@ -170,20 +226,26 @@ def _ascent(
     acc = np.zeros((4, k))
     q = np.ones(k)
     top = z0.copy()
-    width = np.minimum(MAX_WIDTH, 1.0 / pb)
+    cap = _max_width(p)
+    width = np.minimum(cap, 1.0 / pb)
     active = np.arange(k)
     for _ in range(MAX_PANELS):
         if active.size == 0:
             return acc, q
         b = top[active]
         a = np.maximum(b - width[active], 0.0)
-        sums, _ = med.panel(c[active], p[active], pb[active], a, b, q[active], from_top=True)
+        sums, _, _ = med.panel(c[active], p[active], pb[active], a, b, q[active], from_top=True)
         acc[:, active] += sums[:4]
         q[active] = sums[4]
         top[active] = a
-        width[active] = np.minimum(2.0 * width[active], MAX_WIDTH)
+        width[active] = np.minimum(2.0 * width[active], cap[active])
         active = active[a > 0.0]
     raise RuntimeError("ascent did not reach the apex: parameters outside the method's range")
+
+
+def _max_width(p: np.ndarray) -> np.ndarray:
+    """The widest panel for exponent ``p``: :data:`MAX_WIDTH`, narrower for ``p > MAX_GROWTH``."""
+    return MAX_WIDTH * np.minimum(1.0, MAX_GROWTH / p)
 
 
 def _land(
@@ -195,61 +257,130 @@ def _land(
     b: np.ndarray,
     q_a: np.ndarray,
     remaining: np.ndarray,
-    drop_nodes: np.ndarray,
-    height: np.ndarray,
+    dy: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Solve ``int_a^z v^2 tanh = remaining`` for ``z`` in ``[a, b]``.
 
-    The first guess comes from the cumulative integral at the panel's nodes
-    (``drop_nodes``, linear between nodes).  Safeguarded Newton steps follow, each integrating
-    ``[a, z]`` afresh with the panel rule, so the root keeps relative precision however small
-    ``z - a`` is.  A root is accepted once the height equation holds to rounding relative to
-    the apex ``height`` (the size of the terms it balances), or the step is at rounding in z.
-    Returns ``z``, the integrals ``(5, k)`` over ``[a, z]`` and the speed at ``z``.
+    The first guess is the root of the integral of the panel's interpolant of the drop
+    integrand (``dy``, its values at the nodes), found by safeguarded Newton steps on that
+    polynomial: it is as accurate as the interpolant, ``rho^-order`` of the panel's width
+    (:func:`_interpolant_root`).  A fresh Gauss rule on ``[a, z]`` then gives the integrals
+    and the speed at ``z`` to relative precision however small ``z - a`` is, and the
+    Newton correction ``dz`` of the height equation, taken to second order.  Once ``dz`` is
+    within :data:`LAND_REACH` of the integrands' own scale of variation (``|dz| (1 + beta
+    v^p + 1/z) <= LAND_REACH``), the integrals and the speed are carried from ``z`` to
+    ``z + dz`` by their Taylor series to second order, whose remainder ``O(LAND_REACH^3)``
+    is below rounding; otherwise the step is taken (or the bracket bisected) and the rule
+    applied again.  One rule suffices for a guess from the interpolant (~1e-12 of the
+    width); more only where it is poor.  Returns ``z``, the integrals ``(5, k)`` over
+    ``[a, z]`` and the speed at ``z``.
     """
     half = 0.5 * (b - a)
-    nodes = np.concatenate(
-        [a[:, None], 0.5 * (a + b)[:, None] + half[:, None] * med.x[None, :], b[:, None]], axis=1
-    )
-    cumul = np.concatenate([np.zeros((len(a), 1)), drop_nodes], axis=1)
-    j = np.clip((cumul < remaining[:, None]).sum(axis=1) - 1, 0, nodes.shape[1] - 2)
-    rows = np.arange(len(a))
-    lo, hi = nodes[rows, j], nodes[rows, j + 1]
-    c_lo, c_hi = cumul[rows, j], cumul[rows, j + 1]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        frac = np.clip(np.where(c_hi > c_lo, (remaining - c_lo) / (c_hi - c_lo), 0.5), 0, 1)
-    z = lo + (hi - lo) * frac
+    x = _interpolant_root(med, dy, remaining / half)
+    z = a + half * (1.0 + x)
     lo, hi = a.copy(), b.copy()
     z_out = z.copy()
     sums_out = np.empty((5, len(a)))
     v_out = np.empty(len(a))
     todo = np.arange(len(a))
     for _ in range(NEWTON_STEPS):
-        zt = z[todo]
-        sums, v_z = med.panel(c[todo], p[todo], pb[todo], a[todo], zt, q_a[todo], from_top=False)
+        zt, pt = z[todo], p[todo]
+        sums, v, _ = med.panel(c[todo], pt, pb[todo], a[todo], zt, q_a[todo], from_top=False)
         resid = sums[3] - remaining[todo]
-        slope = v_z * v_z * np.tanh(zt)
         lo[todo] = np.where(resid < 0, zt, lo[todo])
         hi[todo] = np.where(resid > 0, zt, hi[todo])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            newton = zt - np.where(slope > 0, resid / slope, np.inf)
-        inside = (newton > lo[todo]) & (newton < hi[todo])
-        z_new = np.where(inside, newton, 0.5 * (lo[todo] + hi[todo]))
-        # Converged: the residual or the step is at rounding level; the integrals at zt are
-        # then final.
-        eps = np.finfo(float).eps
-        done = (np.abs(resid) <= 8 * eps * height[todo]) | (
-            np.abs(z_new - zt) <= 8 * eps * np.abs(zt)
-        )
+        t = np.tanh(zt)
+        sech2 = 1.0 - t * t
+        drag = (pb[todo] / pt) * med.power(v, pt)  # beta v^p
+        rate = t - drag  # d log v / dz
+        v2 = v * v
+        g4 = v2 * t
+        d4 = v2 * (2.0 * rate * t + sech2)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            dz = np.where(g4 > 0, -resid / g4, np.inf)
+            dz = dz - 0.5 * d4 * dz * dz / g4
+            reach = np.abs(dz) * (1.0 + drag + 1.0 / zt)
+        done = (reach <= LAND_REACH) | (resid == 0.0)
+        dz = np.where(resid == 0.0, 0.0, dz)
         fin = todo[done]
-        z_out[fin] = zt[done]
-        sums_out[:, fin] = sums[:, done]
-        v_out[fin] = v_z[done]
-        z[todo] = z_new
-        todo = todo[~done]
-        if todo.size == 0:
+        if fin.size:
+            d, r, s2, tt = dz[done], rate[done], sech2[done], t[done]
+            vv, w2 = v[done], v2[done]
+            sech = np.sqrt(s2)
+            half_d2 = 0.5 * d * d
+            rate_d = s2 - pt[done] * drag[done] * r  # d rate / dz
+            sums_out[:, fin] = sums[:, done]
+            sums_out[0, fin] += w2 * (d + 2.0 * r * half_d2)
+            sums_out[1, fin] += vv * (d + r * half_d2)
+            sums_out[2, fin] += w2 * sech * (d + (2.0 * r - tt) * half_d2)
+            sums_out[3, fin] += w2 * (tt * d + (2.0 * r * tt + s2) * half_d2)
+            v_out[fin] = vv * (1.0 + r * d + (r * r + rate_d) * half_d2)
+            z_out[fin] = zt[done] + d
+        step = ~done
+        if not step.any():
             return z_out, sums_out, v_out
+        nxt = todo[step]
+        newton = zt[step] + dz[step]
+        inside = (newton > lo[nxt]) & (newton < hi[nxt])
+        z[nxt] = np.where(inside, newton, 0.5 * (lo[nxt] + hi[nxt]))
+        todo = nxt
     raise RuntimeError("landing root did not converge")  # pragma: no cover
+
+
+def _interpolant_root(med: _Panels, dy: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """``x`` in ``[-1, 1]`` where the integral from -1 of the interpolant of ``dy`` is ``target``.
+
+    ``dy`` holds values at the panel's nodes (one column per element), ``target`` the
+    integral sought in the panel's local units.  That integral ``F`` is a polynomial of
+    degree ``order`` with ``F(-1) = 0``, increasing (``dy >= 0``); its values at the nodes
+    are the cumulative sums ``S @ dy``, so ``F`` and its derivative (the interpolant) are
+    evaluated anywhere by the barycentric formula on ``{-1, nodes}`` and on the nodes
+    (:func:`arcmax.core.quadrature.barycentric_weights`).  The start is linear between the
+    values at the two nodes that bracket the root; then :data:`GUESS_STEPS` Newton steps on
+    ``F``, kept inside that bracket as they shrink it (bisection when a step leaves it).
+    """
+    m = dy.shape[1]
+    cumul = np.concatenate([np.zeros((1, m)), med.cum @ dy, (med.w @ dy)[None]])
+    nodes = med.ends
+    cols = np.arange(m)
+    j = np.clip((cumul < target).sum(axis=0) - 1, 0, nodes.size - 2)
+    c_lo, c_hi = cumul[j, cols], cumul[j + 1, cols]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.clip(np.where(c_hi > c_lo, (target - c_lo) / (c_hi - c_lo), 0.5), 0.0, 1.0)
+    lo, hi = nodes[j], nodes[j + 1]  # F is increasing: the root lies between them
+    x = lo + (hi - lo) * frac
+    values = cumul[:-1]  # F at -1 and at the nodes
+    work = med.scratch(m, 2, med.order + 1)
+    for _ in range(GUESS_STEPS):
+        resid = _barycentric(med.bary_f, nodes[:-1, None], values, x, work) - target
+        slope = _barycentric(med.bary_x, med.x, dy, x, [w[:-1] for w in work])
+        lo = np.where(resid < 0, x, lo)
+        hi = np.where(resid > 0, x, hi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = x - resid / slope
+        x = np.where((newton >= lo) & (newton <= hi), newton, 0.5 * (lo + hi))
+    return x
+
+
+def _barycentric(
+    weights: np.ndarray,
+    points: np.ndarray,
+    values: np.ndarray,
+    x: np.ndarray,
+    work: list[np.ndarray],
+) -> np.ndarray:
+    """The polynomial through ``(points, values[:, i])`` at ``x[i]``, per column ``i``.
+
+    The second (true) barycentric formula, stable for any ``x`` in the interval; an ``x``
+    on a point is moved off it by ``1e-300``, where the formula returns that point's value
+    to rounding.  ``work``: two arrays of the shape of ``values``.
+    """
+    r, prod = work
+    np.subtract(x, points, out=r)
+    r[r == 0.0] = 1e-300
+    np.divide(weights, r, out=r)
+    np.multiply(r, values, out=prod)
+    return prod.sum(axis=0) / r.sum(axis=0)
 
 
 def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float | np.ndarray) -> Flight:
@@ -289,9 +420,20 @@ def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float | np.
         group = p == closed
         general &= ~group
         if group.any():
-            out.put(group, _march(_Panels(closed), theta[group], beta[group], p[group]))
+            out.put(group, _blocks(_Panels(closed), theta[group], beta[group], p[group]))
     if general.any():
-        out.put(general, _march(_Panels(None), theta[general], beta[general], p[general]))
+        out.put(general, _blocks(_Panels(None), theta[general], beta[general], p[general]))
+    return out
+
+
+def _blocks(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> Flight:
+    """:func:`_march` on consecutive blocks of :data:`BLOCK` elements."""
+    if len(theta) <= BLOCK:
+        return _march(med, theta, beta, p)
+    out = Flight.empty(len(theta))
+    for lo in range(0, len(theta), BLOCK):
+        part = slice(lo, lo + BLOCK)
+        out.put(part, _march(med, theta[part], beta[part], p[part]))
     return out
 
 
@@ -310,16 +452,17 @@ def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> 
     q = q_apex.copy()
     start = np.zeros(k)
     # First descent panel mirrors the scale of the ascent near the apex.
-    width = np.minimum(MAX_WIDTH, np.maximum(z0, 1e-300))
+    cap = _max_width(p)
+    width = np.minimum(cap, np.maximum(z0, 1e-300))
     v_terminal = beta ** (-1.0 / p)
-    tail_width = MAX_WIDTH * np.maximum(1.0, 1.0 / p)
+    tail_width = np.maximum(cap, MAX_WIDTH / p)
     active = np.arange(k)
     for _ in range(MAX_PANELS):
         if active.size == 0:
             break
         ca, pe, pa, a, qa = c[active], p[active], pb[active], start[active], q[active]
         b = a + width[active]
-        sums, v_b, drop_nodes = med.panel(ca, pe, pa, a, b, qa, from_top=False, cumulative=True)
+        sums, v_b, dy = med.panel(ca, pe, pa, a, b, qa, from_top=False)
         lands = drop[active] + sums[3] >= height[active]
         if lands.any():
             idx = active[lands]
@@ -332,8 +475,7 @@ def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> 
                 b[lands],
                 qa[lands],
                 height[idx] - drop[idx],
-                drop_nodes[lands],
-                height[idx],
+                dy[:, lands],
             )
             _finish(out, idx, total[:, idx] + part[:3], v_f, z_f)
         go = ~lands
@@ -354,7 +496,7 @@ def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> 
             )
             _finish(out, tdx, total[:, tdx] + part, v_f, z_f)
             idx = idx[~terminal]
-        grow = np.where(start[idx] >= TAIL_Z, tail_width[idx], MAX_WIDTH)
+        grow = np.where(start[idx] >= TAIL_Z, tail_width[idx], cap[idx])
         width[idx] = np.minimum(2.0 * width[idx], grow)
         active = idx
     else:

@@ -39,3 +39,15 @@ def cumulative_matrix(order: int) -> np.ndarray:
     out = antider @ coeffs
     out.setflags(write=False)
     return out
+
+
+def barycentric_weights(points: np.ndarray) -> np.ndarray:
+    """Weights ``1 / prod_(j != k) (x_k - x_j)`` of the barycentric interpolation formula.
+
+    Scaled by a common factor (it cancels in the second barycentric formula) so that the
+    largest is 1.
+    """
+    diff = points[:, None] - points[None, :]
+    np.fill_diagonal(diff, 1.0)
+    w = 1.0 / np.prod(diff, axis=1)
+    return w / np.max(np.abs(w))

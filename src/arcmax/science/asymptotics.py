@@ -46,6 +46,16 @@ run against the turn at the apex.  The run, in units of the terminal-speed lengt
 :func:`strong_drag_law` fits these laws, with ``gamma`` free, and reports the constants with
 uncertainties (least-squares standard errors, and the change when the lower half of the fit
 window is dropped, whichever is larger).
+
+The limit solved
+----------------
+For ``p > 2`` the limit is itself a flight, from infinite launch speed
+(:mod:`arcmax.core.limit`): :func:`limit_table` gives ``theta_inf`` and ``L_inf`` (in
+``v_t^2/g``) from it at :data:`LIMIT_P`, to ~1e-10 degrees and ~1e-14 relative (DOP853 from a
+finite speed agrees to 3e-13; the finite-``beta`` optimum approaches it with the predicted
+coefficient).  Its angle is reached as ``beta^-(1-2/p)``: at finite ``beta`` the flight
+lacks the straight line ``s = beta^-(1-2/p)/(p-2)`` from infinite speed and the last
+``s sin theta`` of height of the fall, both dependent on the angle through the second.
 """
 
 from __future__ import annotations
@@ -66,6 +76,27 @@ NEAR_VERTICAL_DELTAS = np.logspace(-5, -2.5, 12)
 #: of order (delta U)^p that the fit does not model, it grows with delta*: at p = 0.5, 5% at
 #: delta* = 0.009 deg, 11% at 0.023 deg, 24% at 0.14 deg; at p = 0.75, 1.6% at 0.03 deg.
 NEAR_VERTICAL_MAX_RAD = 0.02
+
+
+#: Exponents of the limit table (p > 2).
+LIMIT_P = (2.5, 3.0, 3.5, 4.0)
+
+
+def limit_table(ps: tuple[float, ...] = LIMIT_P) -> list[dict[str, float]]:
+    """``theta_inf(p)`` and ``L_inf(p)`` from the flight at infinite launch speed.
+
+    Returns
+    -------
+    list of dict
+        Per exponent, :func:`arcmax.core.limit.limit_approach`'s entries: ``p``,
+        ``theta_inf_deg`` and its uncertainty ``theta_inf_err_deg`` (the change when the
+        slope's difference step is halved, ~1e-10 degrees), ``arc_length_inf`` (``v_t^2/g``,
+        relative error ~1e-14), and the approach coefficients ``theta_coeff_deg`` and
+        ``length_coeff`` of ``beta^-(1-2/p)``.  About 1 s per exponent.
+    """
+    from arcmax.core.limit import limit_approach
+
+    return [limit_approach(float(p)) for p in ps]
 
 
 def apex_speed_squared(p: float, beta: float) -> float:

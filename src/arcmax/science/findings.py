@@ -283,6 +283,56 @@ def asymptotics_section(out: Path, plt) -> str:
         ),
         "",
         "![strong drag](asymptotics.png)",
+        "",
+        limit_markdown(asy.limit_table(), {r["p"]: r for r in laws}),
+    ]
+    return "\n".join(text)
+
+
+def limit_markdown(limits: list[dict], laws: dict[float, dict]) -> str:
+    """The ``p > 2`` limit solved (:mod:`arcmax.core.limit`) beside the fitted law."""
+    rows = []
+    for r in limits:
+        law = laws.get(r["p"], {})
+        fitted = (
+            f"{law['theta_inf_fixed_deg']:.3f} ± {law['theta_inf_fixed_deg_err']:.3f}"
+            if "theta_inf_fixed_deg" in law
+            else "–"
+        )
+        rows.append(
+            {
+                "p": r["p"],
+                "theta": f"{r['theta_inf_deg']:.7f} ± {max(r['theta_inf_err_deg'], 1e-9):.0e}",
+                "length": f"{r['arc_length_inf']:.12f}",
+                "fitted": fitted,
+                "a": f"{r['theta_coeff_deg']:.4f}",
+                "b": f"{r['length_coeff']:.4f}",
+            }
+        )
+    text = [
+        "#### The limit for p > 2, solved",
+        "",
+        "The flight from infinite launch speed, in units of the terminal speed "
+        "(v_t = β^(−1/p) v0, lengths v_t²/g): u^(−p) = p ∫ cosh^p from the launch direction, "
+        "integrable at the launch for p > 2. θ∞ is the root of dL∞/dθ (± the change when the "
+        "difference step is halved); L∞ to ~1e-14 (DOP853 started at a finite speed V with "
+        "the straight line V^(2−p)/(p−2) added agrees to 3e-13). At finite β the flight "
+        "lacks that line, s = β^−(1−2/p)/(p−2), and the last s·sin θ of height of its fall, "
+        "so θ*(β) = θ∞ + a β^−(1−2/p) and L* β^(2/p) = L∞ + b β^−(1−2/p), to first order; "
+        "the engine's θ* at β = 1e4–1e6 approaches θ∞ with that a (within 1% at 1e6 for "
+        "p ≥ 3). The fitted θ∞ is the strong-drag law above.",
+        "",
+        _table_md(
+            rows,
+            [
+                ("p", "p", "g"),
+                ("theta", "θ∞ (deg)", "s"),
+                ("length", "L∞ (v_t²/g)", "s"),
+                ("fitted", "fitted θ∞ (deg)", "s"),
+                ("a", "a (deg)", "s"),
+                ("b", "b", "s"),
+            ],
+        ),
     ]
     return "\n".join(text)
 

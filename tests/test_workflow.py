@@ -75,7 +75,7 @@ def test_every_output_exists(small_results: Path) -> None:
     assert (small_results.parent / "small.tar.gz").is_file()
     # Nothing else: no stray temporary files, exactly one file per declared output.
     sweeps = sorted(p.relative_to(small_results) for p in small_results.rglob("*") if p.is_file())
-    findings = 2 + 7 + 3  # findings.md and .rst, 7 tables, 3 figures
+    findings = 3 + 7 + 3  # findings.md, .rst and general.md, 7 tables, 3 figures
     assert len(sweeps) == 2 * len(POINTS) + 5 + 2 * len(FIGURES) + findings
 
 
@@ -98,7 +98,7 @@ def test_every_rule_logged(small_run: Path) -> None:
     # memory now and then: a shard job of a third of a second may show 0 MB, so the memory
     # is checked on the run's longest job, of seconds, and its value by the benchmark.)
     benches = [pd.read_csv(path, sep="\t") for path in sorted(logs.rglob("*.benchmark.tsv"))]
-    assert len(benches) == len(MODELS) + 6
+    assert len(benches) == len(MODELS) + 7
     for bench in benches:
         assert {"s", "max_rss", "max_vms"} <= set(bench.columns)
         assert bench["s"].iloc[0] > 0

@@ -234,22 +234,17 @@ def get_archive_inputs(wildcards):
     }
 
 
-FINDINGS_TABLES = (
-    "weak_drag.csv",
-    "critical_exponents.csv",
-    "asymptotics.csv",
-    "convergence.csv",
-    "degrees_needed.csv",
-    "approx_errors.csv",
-    "range.csv",
-)
-FINDINGS_FIGURES = ("weak_drag_c1.png", "asymptotics.png", "convergence.png")
+from arcmax.science.findings import GENERAL_FILES, STUDY_FILES as STUDY_FINDINGS
+
+#: The shared cache of the general findings, one folder per arcmax version and inputs
+#: (arcmax.science.findings.cached_general); outside every study's folder, so no study's
+#: stale-output cleanup touches it.
+SHARED_FINDINGS = "results/_shared/findings"
 
 
 def get_findings():
-    """The Findings section of the study, made by the findings rule: text, tables, figures."""
-    names = ("findings.md", "findings.rst", *FINDINGS_TABLES, *FINDINGS_FIGURES)
-    return [f"{RESULTS}/findings/{name}" for name in names]
+    """The Findings section of the study, made by the findings rules: text, tables, figures."""
+    return [f"{RESULTS}/findings/{name}" for name in (*GENERAL_FILES, *STUDY_FINDINGS)]
 
 
 def get_final_targets():

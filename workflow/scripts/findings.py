@@ -1,4 +1,5 @@
-"""Write the study's Findings section (issue 9) from its maxima table and the engine."""
+"""Write the study's Findings section from its maxima table, the engine and the general
+results (findings_general)."""
 
 
 def main(smk) -> None:
@@ -15,7 +16,8 @@ def main(smk) -> None:
 
     maxima = pd.read_parquet(smk.input.maxima)
     out = Path(smk.output.md).parent
-    print(build_findings(maxima, out, study=smk.wildcards.study))
+    general = Path(smk.input.general).read_text(encoding="utf-8")
+    print(build_findings(maxima, out, study=smk.wildcards.study, general=general))
 
 
 if __name__ == "__main__":

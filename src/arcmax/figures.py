@@ -103,7 +103,7 @@ FIGURES: tuple[FigureDef, ...] = (
         r"fig5_arc_length_(?P<medium>linear)",
         "Figure 5",
         "arc length against launch angle, {medium}",
-        "The paper's Figure 5. Arc length (m) against launch angle (rad) with linear drag, "
+        "The paper's Figure 5. Arc length (m) against launch angle (degrees) with linear drag, "
         "one dot per swept angle. The inset lists the rows around the largest swept arc "
         "length (highlighted), as the paper's inset does; the dotted vertical line is the "
         "engine's refined maximising angle.",
@@ -115,7 +115,7 @@ FIGURES: tuple[FigureDef, ...] = (
         "Figure 6",
         "arc length against launch angle, {medium}",
         "The paper's Figure 6. As Figure 5, for quadratic drag: arc length (m) against launch "
-        "angle (rad), the rows around the grid maximum in the inset, the refined maximum "
+        "angle (degrees), the rows around the grid maximum in the inset, the refined maximum "
         "dotted.",
         "plot_arc_lengths",
     ),
@@ -125,7 +125,7 @@ FIGURES: tuple[FigureDef, ...] = (
         "",
         "arc length against launch angle, {medium}",
         "As the paper's Figure 5, for power-law drag (the exponent is in the title): arc "
-        "length (m) against launch angle (rad), the rows around the grid maximum in the "
+        "length (m) against launch angle (degrees), the rows around the grid maximum in the "
         "inset, the refined maximum dotted.",
         "plot_arc_lengths",
     ),
@@ -134,7 +134,7 @@ FIGURES: tuple[FigureDef, ...] = (
         r"fig7_arc_length_together",
         "Figure 7",
         "arc length against launch angle, all media with drag",
-        "The paper's Figure 7. Arc length (m) against launch angle (rad) of every featured "
+        "The paper's Figure 7. Arc length (m) against launch angle (degrees) of every featured "
         "medium on one axes, one dot per swept angle (linear red, quadratic purple, power "
         "shades of green).",
         "plot_arc_lengths",
@@ -163,7 +163,8 @@ FIGURES: tuple[FigureDef, ...] = (
         "Figure 9",
         "polynomial fits of arc length against angle, and their residuals",
         "The paper's Figure 9, one panel per featured medium (at most three a row). Top: the "
-        "sweep (dots) and each fitted polynomial of arc length against angle in radians (one "
+        "sweep (dots) and each fitted polynomial of arc length against angle (fitted in radians, "
+        "as the paper's; the axis in degrees; one "
         "coloured line style per degree; the legend gives each fit's maximising angle and "
         "RMS residual). Bottom: the absolute residual, data minus fit, on a logarithmic axis "
         "in a length unit chosen for the data (given on the axis). The paper's cubic puts "
@@ -177,11 +178,12 @@ FIGURES: tuple[FigureDef, ...] = (
         "maximising angle against the drag number beta",
         "The refined maximising angle (degrees) against the drag number "
         "``beta = n v0^p / g`` (log axis). Open markers are the study's grid points, one colour "
-        "per model and exponent (a colour bar of p when there are many), marker shape the "
-        "launch speed. Points of different (n, v0) with one beta coincide: theta* depends on "
-        "beta alone. Where the study has few beta values, thin lines show the engine's "
-        "theta*(beta) for the same models over beta from 1e-3 to 1e3. The dashed line is the "
-        "vacuum optimum (beta = 0), 56.4658 degrees.",
+        "per model and exponent (for more than five exponents of power-law drag, a colour "
+        "scale of p with its colour bar, the named models keeping their colours, drawn on "
+        "top), marker shape the launch speed. Points of different (n, v0) with one beta "
+        "coincide: theta* depends on beta alone. Where the study has few beta values, thin "
+        "lines show the engine's theta*(beta) for the same models over beta from 1e-3 to "
+        "1e3. The dashed line is the vacuum optimum (beta = 0), 56.4658 degrees.",
         "plot_summary",
     ),
     FigureDef(
@@ -191,7 +193,9 @@ FIGURES: tuple[FigureDef, ...] = (
         "maximising angle over the drag exponent and the drag number",
         "The refined maximising angle theta* (degrees, colour) over the velocity exponent "
         "``p`` and ``log10 beta``, interpolated linearly between the study's grid points "
-        "(dots where there are few), with labelled contours. The bold white contour is the "
+        "(dots where there are few), with labelled contours. Drawn only where the points cover "
+        "that plane: at least 3 distinct beta at each of 3 neighbouring exponents, sharing a "
+        "range of beta; otherwise the figure says why. The bold white contour is the "
         "vacuum value 56.4658 degrees (named in the legend): in the hatched region below it "
         "(on its weak-drag side) drag lowers the optimum below vacuum. Dashed vertical lines "
         "mark linear (p = 1) and quadratic (p = 2) drag.",

@@ -46,13 +46,17 @@ _LAZY = {
     "summary_figures": "arcmax.plots.jobs",
     "trajectory_figures": "arcmax.plots.jobs",
     "fixed_stem": "arcmax.plots.labels",
+    "media_caption": "arcmax.plots.labels",
     "medium_name": "arcmax.plots.labels",
+    "n_unit": "arcmax.plots.labels",
     "point_caption": "arcmax.plots.labels",
     "THETA_RANGE_VACUUM_DEG": "arcmax.plots.reference",
     "THETA_VACUUM_DEG": "arcmax.plots.reference",
     "reference_theta_max": "arcmax.plots.reference",
     "MAX_COLUMNS": "arcmax.plots.style",
+    "EXPONENT_CMAP": "arcmax.plots.style",
     "MAX_CURVES": "arcmax.plots.style",
+    "MAX_NAMED_EXPONENTS": "arcmax.plots.style",
     "MODEL_COLOURS": "arcmax.plots.style",
     "PDF_METADATA": "arcmax.plots.style",
     "PNG_METADATA": "arcmax.plots.style",
@@ -70,6 +74,7 @@ _LAZY = {
     "figure_theta_max_vs_beta": "arcmax.plots.summary",
     "figure_theta_max_vs_exponent": "arcmax.plots.summary",
     "map_applicable": "arcmax.plots.summary",
+    "map_refusal": "arcmax.plots.summary",
     "HTML_MAX_ROWS": "arcmax.plots.tables",
     "column_unit": "arcmax.plots.tables",
     "maxima_html": "arcmax.plots.tables",
@@ -94,7 +99,9 @@ if TYPE_CHECKING:  # pragma: no cover
     )
     from arcmax.plots.labels import (
         fixed_stem,
+        media_caption,
         medium_name,
+        n_unit,
         point_caption,
     )
     from arcmax.plots.reference import (
@@ -103,8 +110,10 @@ if TYPE_CHECKING:  # pragma: no cover
         reference_theta_max,
     )
     from arcmax.plots.style import (
+        EXPONENT_CMAP,
         MAX_COLUMNS,
         MAX_CURVES,
+        MAX_NAMED_EXPONENTS,
         MODEL_COLOURS,
         PDF_METADATA,
         PNG_METADATA,
@@ -124,6 +133,7 @@ if TYPE_CHECKING:  # pragma: no cover
         figure_theta_max_vs_beta,
         figure_theta_max_vs_exponent,
         map_applicable,
+        map_refusal,
     )
     from arcmax.plots.tables import (
         HTML_MAX_ROWS,
@@ -137,9 +147,11 @@ if TYPE_CHECKING:  # pragma: no cover
     )
 
 __all__ = [
+    "EXPONENT_CMAP",
     "HTML_MAX_ROWS",
     "MAX_COLUMNS",
     "MAX_CURVES",
+    "MAX_NAMED_EXPONENTS",
     "MODEL_COLOURS",
     "PDF_METADATA",
     "PNG_METADATA",
@@ -167,9 +179,12 @@ __all__ = [
     "format_length",
     "length_unit",
     "map_applicable",
+    "map_refusal",
     "maxima_html",
+    "media_caption",
     "medium_name",
     "model_colour",
+    "n_unit",
     "point_caption",
     "reference_theta_max",
     "save_all",

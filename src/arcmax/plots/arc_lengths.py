@@ -11,9 +11,16 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.ticker import MultipleLocator
 
 from arcmax.figures import medium_title
-from arcmax.plots.labels import fixed_stem, medium_name, point_caption, set_title
+from arcmax.plots.labels import (
+    fixed_stem,
+    media_caption,
+    medium_name,
+    point_caption,
+    set_title,
+)
 from arcmax.plots.style import MODEL_COLOURS, RASTERIZE_ABOVE, grid_shape
 from arcmax.study import GridPoint
 
@@ -69,7 +76,7 @@ def figure_arc_length(
     colour = colour or MODEL_COLOURS[point.model]
     fig, ax = plt.subplots(figsize=(6.4, 4.6), layout="constrained")
     ax.plot(
-        frame["theta_rad"],
+        frame["theta_deg"],
         frame["arc_length"],
         "o",
         ms=3.5,
@@ -78,15 +85,16 @@ def figure_arc_length(
         rasterized=len(frame) > RASTERIZE_ABOVE,
     )
     ax.axvline(
-        np.radians(theta_max_deg),
+        theta_max_deg,
         color="#555555",
         ls=":",
         lw=1.0,
         label=f"refined maximum θ* = {theta_max_deg:.4f}°",
     )
-    ax.set_xlabel("launch angle θ (rad)")
+    ax.set_xlabel("launch angle θ (degrees)")
     ax.set_ylabel(r"arc length $\ell$ (m)")
-    ax.set_xlim(0, max(1.6, float(frame["theta_rad"].max()) + 0.05))
+    ax.set_xlim(0, max(92.0, float(frame["theta_deg"].max()) + 3.0))
+    ax.xaxis.set_major_locator(MultipleLocator(15))
     ax.set_ylim(0, float(frame["arc_length"].max()) * 1.12)
     ax.legend(loc="upper left")
     _inset_table(ax, frame)
@@ -101,7 +109,7 @@ def figure_arc_length_together(
     fig, ax = plt.subplots(figsize=(6.4, 4.4), layout="constrained")
     for point, frame, colour in curves:
         ax.plot(
-            frame["theta_rad"],
+            frame["theta_deg"],
             frame["arc_length"],
             "o",
             ms=3.0,
@@ -109,12 +117,13 @@ def figure_arc_length_together(
             label=f"{medium_name(point.model, point.p)} drag",
             rasterized=len(frame) > RASTERIZE_ABOVE,
         )
-    ax.set_xlabel("launch angle θ (rad)")
+    ax.set_xlabel("launch angle θ (degrees)")
     ax.set_ylabel(r"arc length $\ell$ (m)")
     ax.set_xlim(left=0)
+    ax.xaxis.set_major_locator(MultipleLocator(15))
     ax.set_ylim(bottom=0)
     ax.legend(loc="lower right", ncols=1 + len(curves) // 6)
-    set_title(fig, fixed_stem("fig7"), point_caption(curves[0][0], g), axes=ax)
+    set_title(fig, fixed_stem("fig7"), media_caption([pt for pt, _, _ in curves], g), axes=ax)
     return fig
 
 
@@ -181,11 +190,12 @@ def figure_fits(
         theta = frame["theta_rad"].to_numpy()
         data = frame["arc_length"].to_numpy()
         fine = np.linspace(theta.min(), theta.max(), 400)
-        top.plot(theta, data, "o", ms=3.0, color=colour, label="sweep", zorder=3)
+        # The polynomials are fitted in radians (as the paper's); drawn against degrees.
+        top.plot(np.degrees(theta), data, "o", ms=3.0, color=colour, label="sweep", zorder=3)
         for j, fit in enumerate(fits):
             style, line_colour = _FIT_STYLES[j % len(_FIT_STYLES)]
             top.plot(
-                fine,
+                np.degrees(fine),
                 fit(fine),
                 style,
                 color=line_colour,
@@ -195,19 +205,21 @@ def figure_fits(
                 f"RMS {format_length(fit.rms_residual)}",
             )
             shown = np.maximum(residuals[i][j], floor) / size
-            bottom.plot(theta, shown, style, color=line_colour, lw=1.0)
+            bottom.plot(np.degrees(theta), shown, style, color=line_colour, lw=1.0)
         top.set_ylabel(r"arc length $\ell$ (m)")
         top.set_ylim(bottom=0)
         top.legend(loc="lower right")
         top.set_title(medium_title(point.medium_label))
         top.tick_params(labelbottom=False)
-        bottom.set_xlabel("launch angle θ (rad)")
+        bottom.set_xlabel("launch angle θ (degrees)")
+        bottom.xaxis.set_major_locator(MultipleLocator(15))
         bottom.set_ylabel(f"|data - fit| ({unit})")
         bottom.set_yscale("log")
         bottom.set_ylim(floor / size / 2, largest / size * 3)
     set_title(
         fig,
         fixed_stem("fig9"),
-        f"top: sweeps and fits; bottom: |residual|, log scale; {point_caption(panels[0][0], g)}",
+        "top: sweeps and fits; bottom: |residual|, log scale; "
+        + media_caption([pt for pt, *_ in panels], g),
     )
     return fig

@@ -120,18 +120,20 @@ def summary_figures(
         columns ``range_theta_max_deg`` etc. when the study has them).
     stems : sequence of str, optional
         Exactly the figures to draw (keys of :data:`SUMMARY_FIGURES`); ``None`` draws every
-        one that applies to the table (Fig. 11 needs >= 3 distinct p and beta).
+        one that applies to the table (Fig. 11 needs at least 3 distinct beta at each of 3
+        neighbouring exponents, sharing a range of beta: :func:`map_refusal`).
 
     Raises
     ------
     ValueError
-        For an unknown stem.  A stem asked for that the table cannot support (Fig. 11 with
-        fewer than 3 distinct p or beta) gives a placeholder figure saying why, and a log line.
+        For an unknown stem.  A stem asked for that the table cannot support (Fig. 11 of a
+        grid that does not cover the (p, log beta) plane) gives a placeholder figure saying
+        why, and a log line.
     """
-    from arcmax.plots.summary import NOT_APPLICABLE, SUMMARY_FIGURES, figure_placeholder
+    from arcmax.plots.summary import SUMMARY_FIGURES, figure_placeholder
 
     if stems is None:
-        chosen = [s for s, (_, ok) in SUMMARY_FIGURES.items() if ok(maxima)]
+        chosen = [s for s, (_, why_not) in SUMMARY_FIGURES.items() if why_not(maxima) is None]
     else:
         chosen = list(stems)
         for stem in chosen:
@@ -141,11 +143,11 @@ def summary_figures(
                 )
     out = []
     for stem in chosen:
-        builder, applies = SUMMARY_FIGURES[stem]
-        if applies(maxima):
+        builder, why_not = SUMMARY_FIGURES[stem]
+        reason = why_not(maxima)
+        if reason is None:
             out.append((stem, builder(maxima)))
         else:  # asked for, but the table cannot support it: say so in the figure and the log
-            reason = NOT_APPLICABLE[stem]
             print(f"{stem}: not drawn: {reason}")
             out.append((stem, figure_placeholder(stem, reason)))
     return out

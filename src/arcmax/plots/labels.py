@@ -7,8 +7,8 @@ labels and captions; so do the file stems of the figures drawn once per study
 
 from __future__ import annotations
 
-import textwrap
-from collections.abc import Callable
+import re
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from matplotlib.figure import Figure
@@ -59,20 +59,75 @@ def medium_name(model: str, p: float, spell_p: Callable[[float], str] = canonica
     return model
 
 
+def n_unit(p: float, math: bool = True) -> str:
+    """The SI unit of the drag strength ``n`` for velocity exponent ``p``.
+
+    ``F/m = -n |v|^(p-1) v`` is an acceleration, so ``n`` has units ``m^(1-p) s^(p-2)``:
+    ``1/s`` for linear drag (p = 1), ``1/m`` for quadratic (p = 2), ``m^-0.5 s^-0.5`` for
+    p = 1.5.  ``math`` gives Matplotlib mathtext (``m$^{-0.5}$ s$^{-0.5}$``), else plain
+    text; ``""`` for p = 0 (vacuum, no drag strength).
+    """
+    if p == 0:
+        return ""
+    if p == 1:
+        return "1/s"
+    if p == 2:
+        return "1/m"
+    parts = []
+    for base, power in (("m", 1 - p), ("s", p - 2)):
+        if power == 0:
+            continue
+        if power == 1:
+            parts.append(base)
+        else:
+            parts.append(f"{base}$^{{{power:g}}}$" if math else f"{base}^{power:g}")
+    return " ".join(parts)
+
+
+#: The unit of ``n`` in a figure of media of several exponents: the general form.
+N_UNIT_GENERAL = "m$^{1-p}$ s$^{p-2}$"
+
+
 def point_caption(point: GridPoint, g: float) -> str:
-    """``n = 1, v0 = 1 m/s, g = 1 m/s²`` for titles."""
-    return f"n = {point.n:g}, v$_0$ = {point.v0:g} m/s, g = {g:g} m/s$^2$"
+    """``n = 0.004 1/m, v0 = 40 m/s, g = 9.81 m/s²`` for titles, ``n`` in its model's unit."""
+    n = f"n = {point.n:g} {n_unit(point.p)}".rstrip()
+    return f"{n}, v$_0$ = {point.v0:g} m/s, g = {g:g} m/s$^2$"
+
+
+def media_caption(points: Sequence[GridPoint], g: float) -> str:
+    """:func:`point_caption` of the first point, for a figure of several media: their ``n`` in
+    the unit of each, named once when they share it, as ``m^(1-p) s^(p-2)`` when not."""
+    first = points[0]
+    if len({pt.p for pt in points}) == 1:
+        return point_caption(first, g)
+    return f"n = {first.n:g} {N_UNIT_GENERAL}, v$_0$ = {first.v0:g} m/s, g = {g:g} m/s$^2$"
+
+
+def _visible_length(word: str) -> int:
+    """Characters of ``word`` as drawn: mathtext's ``$``, ``^``, ``_`` and braces take no room
+    (``m$^{-0.5}$`` draws four characters, ``v$_0$`` two)."""
+    return len(re.sub(r"[$^_{}]", "", word))
 
 
 def wrap(text: str, width_in: float, fontsize: float = 10.0) -> str:
-    """Wrap each line of ``text`` to fit ``width_in`` inches at ``fontsize`` points."""
+    """Wrap each line of ``text`` to fit ``width_in`` inches at ``fontsize`` points.
+
+    Words are never split, so a mathtext run (``$...$``) stays whole; a word's width is that
+    of its characters as drawn (:func:`_visible_length`).
+    """
     chars = max(24, int(width_in * 72 / (0.52 * fontsize)))
     out = []
     for line in text.split("\n"):
-        # Mathtext ($...$) must not be split; keep each $...$ run in one word.
-        out.append(
-            "\n".join(textwrap.wrap(line, chars, break_long_words=False, break_on_hyphens=False))
-        )
+        rows: list[list[str]] = [[]]
+        used = 0
+        for word in line.split():
+            size = _visible_length(word)
+            if rows[-1] and used + 1 + size > chars:
+                rows.append([])
+                used = 0
+            used += size + (1 if rows[-1] else 0)
+            rows[-1].append(word)
+        out.append("\n".join(" ".join(row) for row in rows))
     return "\n".join(out)
 
 

@@ -21,8 +21,12 @@ THETA_VACUUM_DEG = 56.465797
 #: The vacuum range optimum, degrees.
 THETA_RANGE_VACUUM_DEG = 45.0
 
-#: Betas of the engine's reference curves in Figs. 10 and 12: 1e-3 to 1e3, 16 a decade.
-_REFERENCE_BETAS = 10.0 ** np.linspace(-3.0, 3.0, 97)
+#: Betas of the engine's reference curves in Figs. 10 and 12: 1e-3 to 1e3, 12 a decade.  Each
+#: is one optimum of the engine (about 5 ms of CPU), so a curve costs about 0.4 s; straight
+#: segments between them stay within 0.07 degrees of the curve for p >= 1 (linear drag, where
+#: theta* climbs fastest; 0.02 at p = 1.5), 0.5 at p = 0.5 and 2.5 at p = 0.25, at the corner
+#: where theta* reaches 90 degrees (measured against 32 a decade).
+_REFERENCE_BETAS = 10.0 ** np.linspace(-3.0, 3.0, 73)
 #: A (model, p) with fewer betas than this in a study gets the engine's reference curves.
 REFERENCE_BELOW = 5
 

@@ -25,6 +25,8 @@ from pathlib import Path
 from typing import Any
 
 import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 
 from arcmax.io import atomic_output
@@ -41,6 +43,15 @@ MAX_COLUMNS = 3
 #: Most curves (fixed-beta lines in Fig. 8, exponents in Figs. 10 and 12) drawn one by one;
 #: more and they become a colour scale.
 MAX_CURVES = 12
+#: Most exponents of model ``power`` drawn as shades of its green, each named in the legend;
+#: with more, nearly equal greens cannot be told apart, so the exponents take the sequential
+#: colour map :data:`EXPONENT_CMAP` over ``p`` with a colour bar (Figs. 10 and 12), while the
+#: named models keep their own colours.
+MAX_NAMED_EXPONENTS = 5
+#: The colour map of ``p`` where there are many exponents: cividis (perceptually uniform,
+#: legible to colour-blind readers) without its palest fifth, which fades into white; it
+#: holds neither the red of linear nor the purple of quadratic drag.
+EXPONENT_CMAP = ListedColormap(plt.get_cmap("cividis")(np.linspace(0.0, 0.8, 256)), "arcmax_p")
 #: Above this many points a scatter is rasterized inside the PDF (vector files stay small).
 RASTERIZE_ABOVE = 2000
 

@@ -31,7 +31,9 @@ from arcmax.plots.reference import (
     reference_theta_max,
 )
 from arcmax.plots.style import (
+    EXPONENT_CMAP,
     MAX_CURVES,
+    MAX_NAMED_EXPONENTS,
     MODEL_COLOURS,
     RASTERIZE_ABOVE,
     V0_MARKERS,
@@ -183,13 +185,28 @@ def figure_theta_max_vs_exponent(maxima: pd.DataFrame) -> Figure:
 
 
 def _group_colours(groups: Sequence[tuple[str, float]]) -> tuple[dict, Normalize | None]:
-    """Colours of (model, p) groups: model colours, or a colour scale of p when many."""
-    if len(groups) <= MAX_CURVES:
-        ps = sorted({p for m, p in groups if m in FREE_EXPONENT_MODELS})
+    """Colours of (model, p) groups, and the norm of the colour bar of p if there is one.
+
+    The named models (linear, quadratic) keep their own colours.  The exponents of model
+    ``power`` are shades of its green while there are at most :data:`MAX_NAMED_EXPONENTS`;
+    with more they take :data:`EXPONENT_CMAP` over their range of p, and the norm returned
+    is that of its colour bar (``None`` otherwise).
+    """
+    ps = sorted({p for m, p in groups if m in FREE_EXPONENT_MODELS})
+    if len(ps) <= MAX_NAMED_EXPONENTS:
         return {(m, p): model_colour(m, p, ps) for m, p in groups}, None
-    norm = Normalize(min(p for _, p in groups), max(p for _, p in groups))
-    cmap = plt.get_cmap("plasma")
-    return {(m, p): cmap(norm(p)) for m, p in groups}, norm
+    norm = Normalize(ps[0], ps[-1])
+    return {
+        (m, p): EXPONENT_CMAP(norm(p)) if m in FREE_EXPONENT_MODELS else MODEL_COLOURS[m]
+        for m, p in groups
+    }, norm
+
+
+def _exponent_bar(fig: Figure, ax: Any, norm: Normalize) -> Any:
+    """The colour bar of the exponents of model ``power``."""
+    bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=EXPONENT_CMAP), ax=ax, pad=0.01)
+    bar.set_label("velocity exponent p of power-law drag")
+    return bar
 
 
 def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
@@ -198,8 +215,11 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
     Every (n, v0) of a model falls on one curve: theta* depends on beta alone.  Markers are
     the study's points (shape: launch speed).  Where a (model, p) has fewer than
     ``REFERENCE_BELOW`` betas, a thin line shows the engine's theta*(beta) over 1e-3..1e3 so
-    that the points have their context; with more, the study's own points are joined.
-    With more than :data:`MAX_CURVES` groups the colour is a scale of p (colour bar).
+    that the points have their context (for at most :data:`MAX_CURVES` groups); with more,
+    the study's own points are joined.  With more than :data:`MAX_NAMED_EXPONENTS`
+    exponents of model ``power`` their colour is a scale of p (colour bar) and the legend
+    names only the other models, which keep their colours and are drawn above the scale's
+    curves and markers.
     """
     fig, ax = plt.subplots(figsize=(7.6, 4.8), layout="constrained")
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)]
@@ -219,15 +239,26 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
     joined = set(_pick_evenly(range(len(groups)), MAX_CURVES))
     for k, ((model, p), rows) in enumerate(media.groupby(["model", "p"], sort=False)):
         colour = colours[(model, p)]
+        # A named model stays legible among many exponents: above them, and a little larger.
+        named = model not in FREE_EXPONENT_MODELS
+        layer = 1.0 if named else 0.0
         rows = rows.sort_values("beta")
         few = rows["beta"].nunique() < REFERENCE_BELOW
         if few and len(groups) <= MAX_CURVES:
             curve = reference_theta_max(model, p)
-            ax.plot(curve["beta"], curve["theta_max_deg"], "-", color=colour, lw=0.9, alpha=0.7)
+            ax.plot(
+                curve["beta"],
+                curve["theta_max_deg"],
+                "-",
+                color=colour,
+                lw=1.3 if named else 0.9,
+                alpha=0.9 if named else 0.7,
+                zorder=2 + layer,
+            )
             referenced = True
         elif not few and k in joined:
             line = rows.groupby("beta", sort=True)["theta_max_deg"].mean()
-            ax.plot(line.index, line.to_numpy(), "-", color=colour, lw=1.0, alpha=0.8)
+            ax.plot(line.index, line.to_numpy(), "-", color=colour, lw=1.0, alpha=0.8, zorder=2)
         for i, v0 in enumerate(v0s if shaped else [None]):
             part = rows if v0 is None else rows[rows["v0"] == v0]
             if dense:  # one marker per distinct (beta, theta*), drawn as a fast marker line
@@ -239,12 +270,12 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
                 marker=V0_MARKERS[i] if shaped else "o",
                 mfc="none",
                 mec=colour,
-                ms=3.5 if dense else 6.5,
-                mew=0.8 if dense else 1.1,
-                zorder=3,
+                ms=(3.5 if dense else 6.5) + 1.0 * layer,
+                mew=(0.8 if dense else 1.1) + 0.4 * layer,
+                zorder=4 + layer,
                 rasterized=dense,
             )
-        if norm is None:
+        if norm is None or named:
             handles.append(
                 Line2D(
                     [],
@@ -272,8 +303,7 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
             for i, v0 in enumerate(v0s)
         ]
     if norm is not None:
-        bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="plasma"), ax=ax, pad=0.01)
-        bar.set_label("velocity exponent p")
+        _exponent_bar(fig, ax, norm)
     if len(media) or referenced:
         ax.set_xscale("log")
     ax.legend(handles=handles, loc="upper left", fontsize=8, ncols=1 + len(handles) // 9)
@@ -283,14 +313,56 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
     return fig
 
 
-def map_applicable(maxima: pd.DataFrame) -> bool:
-    """Fig. 11 needs at least 3 distinct p and 3 distinct beta > 0 among the points with drag."""
+#: Fewest exponents, and fewest distinct betas at each of them, for the map (Fig. 11).
+MAP_MIN_EXPONENTS = 3
+MAP_MIN_BETAS = 3
+
+
+def map_refusal(maxima: pd.DataFrame) -> str | None:
+    """Why the points cannot make the map of Fig. 11, or ``None`` when they can.
+
+    The map interpolates each exponent's theta* along ``log10 beta`` within that exponent's
+    own betas, and between neighbouring exponents; it covers the (p, log10 beta) plane only
+    where at least :data:`MAP_MIN_EXPONENTS` exponents, neighbours in p among those with at
+    least :data:`MAP_MIN_BETAS` distinct betas each, share a range of beta.  A grid of fixed
+    ``n`` (or ``v0``) crossed with several ``p`` gives each exponent betas of its own, a
+    diagonal of short strokes that share no range: such a map would be blank, so it is
+    refused, with this reason.
+    """
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)]
+    if media.empty:
+        return "the study has no point with drag"
+    spans = []  # (p, lowest, highest beta) of the exponents with enough betas
+    counts = []
+    for p, rows in media.groupby("p", sort=True):
+        betas = np.unique(_rounded(rows["beta"]))
+        counts.append(f"{p:g}: {betas.size}")
+        if betas.size >= MAP_MIN_BETAS:
+            spans.append((float(p), float(betas[0]), float(betas[-1])))
+    if len(spans) < MAP_MIN_EXPONENTS:
+        return (
+            f"the map needs at least {MAP_MIN_BETAS} distinct drag numbers beta at each of at "
+            f"least {MAP_MIN_EXPONENTS} exponents p; this study has {len(spans)} such "
+            f"exponent(s) (distinct betas per p: {'; '.join(counts)})"
+        )
+    k = MAP_MIN_EXPONENTS
+    for i in range(len(spans) - k + 1):
+        window = spans[i : i + k]
+        if max(lo for _, lo, _ in window) < min(hi for _, _, hi in window):
+            return None
     return (
-        media["p"].nunique() >= 3
-        and _rounded(media["beta"]).size
-        and (np.unique(_rounded(media["beta"])).size >= 3)
+        f"the exponents' drag numbers do not overlap: no {k} neighbouring exponents share a "
+        "range of beta (each p has its betas "
+        + ", ".join(f"{lo:.3g}-{hi:.3g} at p = {p:g}" for p, lo, hi in spans[:4])
+        + (", ..." if len(spans) > 4 else "")
+        + "), so the map would be blank between them; a grid given in beta (grid: beta) "
+        "puts every exponent on the same betas"
     )
+
+
+def map_applicable(maxima: pd.DataFrame) -> bool:
+    """Whether the points make the map of Fig. 11 (:func:`map_refusal` gives no reason)."""
+    return map_refusal(maxima) is None
 
 
 def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
@@ -341,9 +413,10 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
         ax.plot(x, y, ".", color="k", ms=2, alpha=0.5, rasterized=len(cell) > RASTERIZE_ABOVE)
     filled.set_rasterized(True)
     # The vacuum contour is named in the legend, not labelled on the map: an inline label
-    # as long as "vacuum 56.4658°" cut the contour where it mattered, by p = 1.
+    # as long as "vacuum 56.4658°" cut the contour where it mattered, by p = 1.  The legend
+    # names only what is drawn.
     handles = []
-    if vac.allsegs and any(len(s) for s in vac.allsegs):
+    if _drawn(vac):
         handles.append(
             Line2D(
                 [],
@@ -354,7 +427,7 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
                 label=f"θ* = vacuum value {theta0:.4f}°",
             )
         )
-    if below.allsegs and any(len(seg) for seg in below.allsegs):
+    if _drawn(below):
         from matplotlib.patches import Patch
 
         handles.append(
@@ -399,6 +472,12 @@ def figure_theta_max_map(maxima: pd.DataFrame) -> Figure:
         axes=ax,
     )
     return fig
+
+
+def _drawn(contours: Any) -> bool:
+    """Whether a contour set drew anything: a path with vertices (a level that the data do
+    not reach still has its, empty, path)."""
+    return any(len(path.vertices) for path in contours.get_paths())
 
 
 #: Rows of the common log10(beta) grid onto which Fig. 11 interpolates each exponent's betas.
@@ -525,8 +604,7 @@ def figure_arc_vs_range(maxima: pd.DataFrame) -> Figure:
                 Line2D([], [], ls="-", color=colours[g], label=f"p = {g[1]:g}") for g in groups
             ]
         elif norm is not None:
-            bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="plasma"), ax=ax, pad=0.01)
-            bar.set_label("velocity exponent p")
+            _exponent_bar(fig, ax, norm)
         ax.legend(handles=handles, loc="best", fontsize=7)
         ax.set_xscale("log")
         ax.set_title(f"{model} drag" if model != "power" else "power-law drag")
@@ -547,18 +625,16 @@ def figure_arc_vs_range(maxima: pd.DataFrame) -> Figure:
     return fig
 
 
-#: The summary figures: stem -> (builder, applicable to a maxima table?).
-SUMMARY_FIGURES = {
-    fixed_stem("fig8"): (figure_theta_max_vs_exponent, lambda m: True),
-    fixed_stem("fig10"): (figure_theta_max_vs_beta, lambda m: True),
-    fixed_stem("fig11"): (figure_theta_max_map, map_applicable),
-    fixed_stem("fig12"): (figure_arc_vs_range, lambda m: True),
-}
+def _always(maxima: pd.DataFrame) -> None:
+    return None
 
-#: Why a summary figure may not apply, for the placeholder drawn when one is asked for anyway.
-NOT_APPLICABLE = {
-    fixed_stem("fig11"): "the map needs at least 3 distinct exponents p and 3 distinct "
-    "drag numbers beta > 0 among the points with drag",
+
+#: The summary figures: stem -> (builder, why a maxima table cannot support it or None).
+SUMMARY_FIGURES = {
+    fixed_stem("fig8"): (figure_theta_max_vs_exponent, _always),
+    fixed_stem("fig10"): (figure_theta_max_vs_beta, _always),
+    fixed_stem("fig11"): (figure_theta_max_map, map_refusal),
+    fixed_stem("fig12"): (figure_arc_vs_range, _always),
 }
 
 

@@ -17,7 +17,13 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from arcmax.figures import medium_title
-from arcmax.plots.labels import fixed_stem, medium_name, point_caption, set_title
+from arcmax.plots.labels import (
+    fixed_stem,
+    media_caption,
+    medium_name,
+    point_caption,
+    set_title,
+)
 from arcmax.plots.style import MODEL_COLOURS, grid_shape, trim_height
 from arcmax.study import GridPoint
 
@@ -159,7 +165,7 @@ def figure_trajectories_side_by_side(
             ax.tick_params(axis="x", labelbottom=True)
         if i % cols:
             ax.set_ylabel("")
-    set_title(fig, fixed_stem("fig4"), point_caption(media[0][0], g))
+    set_title(fig, fixed_stem("fig4"), media_caption([pt for pt, _, _ in media], g))
     trim_height(fig)
     return fig
 

@@ -20,6 +20,7 @@ from arcmax.plots import (
     format_length,
     length_unit,
     maxima_html,
+    n_unit,
     save_all,
     summary_figures,
 )
@@ -314,8 +315,11 @@ def test_maxima_html_shows_units_and_caps_rows():
     maxima = _synthetic_maxima(3, 3)
     page = maxima_html(maxima, "Maxima")
     assert "<table id='maxima'>" in page and "degrees" in page
-    # The units row is the column table's (n's for every model, power's included).
-    assert "m^(1-p) s^(p-2) in general" in page
+    # n carries each row's own unit, m^(1-p) s^(p-2) at the row's p; the units row says so.
+    assert "m^(1-p) s^(p-2) in general" not in page and "per row" in page
+    for p in sorted(set(maxima["p"]) - {0.0}):
+        span = f"<span class='u'>{n_unit(p, math=False)}</span>"
+        assert page.count(span) == int((maxima["p"] == p).sum()), (p, span)
     big = _synthetic_maxima(40, 40)
     page = maxima_html(big)
     assert page.count("<tr>") == HTML_MAX_ROWS + 2 and f"of {len(big)} rows" in page

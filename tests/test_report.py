@@ -78,9 +78,23 @@ def test_report_in_a_browser(report_html: Path) -> None:
                 for label in labels:
                     assert LABEL.match(label), label
                     assert "results/" not in label and ".png" not in label, label
-            numbered = {e["labels"]["figure"].split(":")[0] for e in figures}
-            for number in range(2, 11):
-                assert f"Figure {number}" in numbered, sorted(numbered)
+            numbered = {
+                int(e["labels"]["figure"].split(":")[0].split()[1])
+                for e in figures
+                if e["labels"]["figure"].startswith("Figure ")
+            }
+            assert set(range(2, 11)) <= numbered, sorted(numbered)
+
+            # The landing page starts at the top of the window, at both widths (the
+            # template centred it vertically: a blank band above the heading).
+            for width in (1400, 1000):
+                page.set_viewport_size({"width": width, "height": 1100})
+                page.wait_for_timeout(200)
+                top = page.evaluate(
+                    "document.querySelector('h1.title').getBoundingClientRect().top"
+                )
+                assert top < 40, (width, top)
+            page.set_viewport_size({"width": 1400, "height": 900})
 
             # Every image decodes in the browser.
             widths = page.evaluate(
@@ -96,10 +110,26 @@ def test_report_in_a_browser(report_html: Path) -> None:
             assert all(w > 0 for w in widths), dict(zip(names, widths, strict=True))
 
             # The figures as a user opens them: category, entry, view button, image.
+            # Subcategories and entries in figure order (sorted as text by the report).
             page.get_by_text("Figures", exact=True).first.click()
-            page.get_by_text("arc lengths", exact=True).first.click()
-            page.get_by_text("Figure 5: arc length against launch angle, linear drag").wait_for()
-            row = page.locator("tr", has_text="Figure 5: arc length against launch angle")
+            menu = page.get_by_text(re.compile(r"^Figures \d")).all_inner_texts()
+            assert menu == [
+                "Figures 2-4: trajectories",
+                "Figures 5-7, 9: arc length",
+                "Figures 8, 10-12: summaries",
+            ], menu
+            page.get_by_text("Figures 8, 10-12: summaries", exact=True).first.click()
+            page.get_by_text("Figure 08:").first.wait_for()
+            shown_numbers = [
+                int(m.group(1))
+                for text in page.locator("tr td:first-child").all_inner_texts()
+                if (m := re.match(r"Figure (\d+):", text))
+            ]
+            assert shown_numbers == sorted(shown_numbers) and shown_numbers[:2] == [8, 10]
+            page.get_by_text("Figures", exact=True).first.click()
+            page.get_by_text("Figures 5-7, 9: arc length", exact=True).first.click()
+            page.get_by_text("Figure 05: arc length against launch angle, linear drag").wait_for()
+            row = page.locator("tr", has_text="Figure 05: arc length against launch angle")
             row.locator("a").first.click()
             shown = page.locator("img").filter(has_not=page.locator("[width='1']"))
             page.wait_for_function(
@@ -123,6 +153,18 @@ def test_report_in_a_browser(report_html: Path) -> None:
 
             maxima = pd.read_parquet(report_html.parent / "results" / "small" / "maxima.parquet")
             assert frame.locator("table#maxima tbody tr").count() == len(maxima)
+            # n in each row's unit; the page no wider than its frame at either width (a
+            # table wider than the frame scrolls inside its own box).
+            assert "per row" in units
+            quadratic = frame.locator("table#maxima tbody tr", has_text="quadratic").first
+            assert "1/m" in quadratic.inner_text()
+            for width in (1400, 1000):
+                page.set_viewport_size({"width": width, "height": 900})
+                page.wait_for_timeout(200)
+                wide, window = frame.evaluate(
+                    "[document.documentElement.scrollWidth, window.innerWidth]"
+                )
+                assert wide <= window, (width, wide, window)
         finally:
             browser.close()
     errors = [

@@ -271,6 +271,41 @@ def figure_label(stem: str) -> str:
     return f"{fig.number}: {title}" if fig.number else title[:1].upper() + title[1:]
 
 
+def report_label(stem: str) -> str:
+    """The label of the report's entry: :func:`figure_label` with the figure's number in two
+    digits (``Figure 08: ...``).
+
+    Snakemake's report lists a category's entries sorted by label as text
+    (``localeCompare``), which put "Figure 10" before "Figure 8"; two digits keep them in
+    the order of their numbers.
+    """
+    fig, label = figure_def(stem), figure_label(stem)
+    if not fig.number:
+        return label
+    word, number = fig.number.split()
+    return f"{word} {int(number):02d}" + label[len(fig.number) :]
+
+
+def report_subcategory(rule: str) -> str:
+    """The report's subcategory of a plotting rule's figures, named by their numbers so that
+    the subcategories sort in figure order: ``Figures 2-4: trajectories``,
+    ``Figures 5-7, 9: arc length``, ``Figures 8, 10-12: summaries``."""
+    numbers = sorted(int(f.number.split()[1]) for f in FIGURES if f.rule == rule and f.number)
+    runs: list[list[int]] = []
+    for k in numbers:
+        if runs and k == runs[-1][-1] + 1:
+            runs[-1].append(k)
+        else:
+            runs.append([k])
+    spans = ", ".join(f"{r[0]}-{r[-1]}" if len(r) > 2 else ", ".join(map(str, r)) for r in runs)
+    subject = {
+        "plot_trajectories": "trajectories",
+        "plot_arc_lengths": "arc length",
+        "plot_summary": "summaries",
+    }.get(rule, rule.replace("plot_", "").replace("_", " "))
+    return f"Figures {spans}: {subject}" if numbers else subject
+
+
 def caption_file_for_key(key: str) -> str:
     """The caption file of figure ``key``, relative to ``workflow/report``."""
     return f"figures/{key}.rst"

@@ -268,21 +268,23 @@ def get_report_figures(rule):
     """The PNG figures of a plotting rule, each marked for the report.
 
     Label and caption come from the figure table, arcmax.figures: the entry reads
-    "Figure 5: arc length against launch angle, linear drag".
+    "Figure 05: arc length against launch angle, linear drag" (two digits, so that the
+    report's entries, sorted as text, come in figure order), in the subcategory
+    "Figures 5-7, 9: arc length".
     """
     from pathlib import PurePosixPath
 
     from snakemake.io import report as for_report
 
-    from arcmax.figures import caption_file, figure_label
+    from arcmax.figures import caption_file, report_label, report_subcategory
 
     return [
         for_report(
             path,
             caption=f"../report/{caption_file(PurePosixPath(path).stem)}",
             category="Figures",
-            subcategory=rule.replace("plot_", "").replace("_", " "),
-            labels={"figure": figure_label(PurePosixPath(path).stem)},
+            subcategory=report_subcategory(rule),
+            labels={"figure": report_label(PurePosixPath(path).stem)},
         )
         for path in STUDY.figure_paths(rule, ext=("png",), root="results/{study}")
     ]

@@ -1,5 +1,6 @@
 """The maxima table as an HTML page for the report (:func:`maxima_html`), with a row of
-units (:func:`column_unit`) under the column names."""
+units (:func:`column_unit`) under the column names, and each row's unit of ``n`` (which
+depends on the row's exponent p) beside its value."""
 
 from __future__ import annotations
 
@@ -10,6 +11,10 @@ import pandas as pd
 
 #: Most rows the report's HTML table shows; the full table is maxima.parquet / maxima.csv.
 HTML_MAX_ROWS = 1000
+#: Significant digits of the HTML table's numbers (every digit is in the files), and of its
+#: uncertainties.
+DIGITS = 7
+UNCERTAINTY_DIGITS = 2
 
 
 def column_unit(name: str) -> str:
@@ -23,24 +28,56 @@ def column_unit(name: str) -> str:
 def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:
     """The maxima table as a standalone HTML page: one header row of names, one of units.
 
-    Numbers keep 10 significant digits.  At most :data:`HTML_MAX_ROWS` rows are shown, and
-    the page says so when the table is longer.
+    Numbers show 7 significant digits, uncertainties 2 (the files ``maxima.parquet`` and
+    ``maxima.csv`` hold every digit); a column with one value in every row (``g``) is
+    given once above the table instead.  The drag strength ``n`` carries the unit of its
+    row, ``m^(1-p) s^(p-2)`` for the row's p (``1/s`` linear, ``1/m`` quadratic; see
+    :func:`arcmax.plots.labels.n_unit`), so its unit header says "per row".  The page fits
+    its window: column names break at their underscores, and a table still wider scrolls
+    sideways inside the page, its first column (the model) staying in view.  At most :data:`HTML_MAX_ROWS` rows are shown, and the page
+    says so when the table is longer.
     """
     import html
 
+    from arcmax.plots.labels import n_unit
+
     shown = maxima.head(HTML_MAX_ROWS)
 
-    def cell(value: Any) -> str:
+    constant = [c for c in ("g",) if c in shown.columns and len(shown) and shown[c].nunique() == 1]
+    fixed = {c: shown[c].iloc[0] for c in constant}
+    shown = shown.drop(columns=constant)
+
+    def cell(value: Any, digits: int = DIGITS) -> str:
         if isinstance(value, float | np.floating):
-            return "" if not np.isfinite(value) and np.isnan(value) else f"{float(value):.10g}"
+            return "" if np.isnan(value) else f"{float(value):.{digits}g}"
         return html.escape(str(value))
 
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in shown.columns)
-    units = "".join(f"<th class='unit'>{html.escape(column_unit(c))}</th>" for c in shown.columns)
-    body = "\n".join(
-        "<tr>" + "".join(f"<td>{cell(v)}</td>" for v in row) + "</tr>"
-        for row in shown.itertuples(index=False)
+    n_col = list(shown.columns).index("n") if {"n", "p"} <= set(shown.columns) else None
+
+    def n_cell(n: Any, p: Any) -> str:
+        unit = n_unit(float(p), math=False) if float(n) != 0 else ""
+        return cell(n) + (f" <span class='u'>{html.escape(unit)}</span>" if unit else "")
+
+    def name(column: str) -> str:  # breakable after each underscore
+        return "_<wbr>".join(html.escape(part) for part in column.split("_"))
+
+    head = "".join(f"<th>{name(c)}</th>" for c in shown.columns)
+    units = "".join(
+        f"<th class='unit'>{'per row' if i == n_col else html.escape(column_unit(c))}</th>"
+        for i, c in enumerate(shown.columns)
     )
+    p_col = list(shown.columns).index("p") if n_col is not None else None
+    uncertain = {i for i, c in enumerate(shown.columns) if "uncertainty" in c}
+    rows = []
+    for row in shown.itertuples(index=False):
+        cells = [
+            n_cell(v, row[p_col])  # type: ignore[index]
+            if i == n_col
+            else cell(v, UNCERTAINTY_DIGITS if i in uncertain else DIGITS)
+            for i, v in enumerate(row)
+        ]
+        rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+    body = "\n".join(rows)
     note = (
         f"<p>The first {len(shown)} of {len(maxima)} rows; the whole table is "
         "<code>maxima.parquet</code> and <code>maxima.csv</code>.</p>"
@@ -48,16 +85,32 @@ def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:
         else f"<p>{len(maxima)} rows, as in <code>maxima.parquet</code> and "
         "<code>maxima.csv</code>.</p>"
     )
+    for c, value in fixed.items():
+        note += (
+            f"<p>{html.escape(c)} = {cell(value)} {html.escape(column_unit(c))} in every row.</p>"
+        )
+    if n_col is not None:
+        note += (
+            "<p>n is in the unit of its row's exponent p, m^(1-p) s^(p-2): 1/s for linear "
+            "drag, 1/m for quadratic.</p>"
+        )
     style = (
-        "body{font-family:sans-serif;font-size:13px;margin:8px}"
-        "table{border-collapse:collapse}th,td{border:1px solid #ccc;padding:2px 6px;"
-        "text-align:right;white-space:nowrap}th{background:#f0f0f0;position:sticky;top:0}"
-        "th.unit{font-weight:normal;font-style:italic;top:1.6em}td:first-child{text-align:left}"
+        "body{font-family:sans-serif;font-size:12px;margin:8px}"
+        ".scroll{overflow-x:auto;max-width:100%}"
+        "table{border-collapse:separate;border-spacing:0}"
+        "th,td{border:1px solid #ccc;border-width:0 1px 1px 0;padding:2px 4px;"
+        "text-align:right}td{white-space:nowrap;background:#fff}"
+        "tr:first-child th{border-top-width:1px}th:first-child,td:first-child{"
+        "border-left-width:1px;position:sticky;left:0;z-index:1;text-align:left}"
+        "th{background:#f0f0f0;font-size:11px;vertical-align:bottom;max-width:8em}"
+        "th.unit{font-weight:normal;font-style:italic}"
+        "span.u{color:#666;font-size:11px}"
     )
     return (
         "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>"
         f"<title>{html.escape(title)}</title><style>{style}</style></head><body>\n"
-        f"<h3>{html.escape(title)}</h3>{note}\n<table id='maxima'>\n"
-        f"<thead><tr>{head}</tr>\n<tr>{units}</tr></thead>\n<tbody>\n{body}\n</tbody></table>"
-        "\n</body></html>\n"
+        f"<h3>{html.escape(title)}</h3>{note}\n<div class='scroll'><table id='maxima'>\n"
+        f"<thead><tr>{head}</tr>\n<tr>{units}</tr></thead>\n<tbody>\n{body}\n</tbody>"
+        "</table></div>\n</body></html>\n"
     )

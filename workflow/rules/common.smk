@@ -264,6 +264,18 @@ def current_outputs():
     return {*SWEEPS, *OPTIMA, *STUDY.figure_paths()}
 
 
+def print_where_results():
+    """The run's last line of our own: where the results are, and how to make the report
+    (with the study's --configfile, so that the report is of this study)."""
+    files = workflow.overwrite_configfiles or ()
+    configs = "".join(f" --configfile {os.path.relpath(path)}" for path in files)
+    print(
+        f"arcmax: results in {RESULTS}/; report: snakemake --report "
+        f"{RESULTS}/report.html{configs}",
+        file=sys.stderr,
+    )
+
+
 def get_report_figures(rule):
     """The PNG figures of a plotting rule, each marked for the report.
 

@@ -14,6 +14,7 @@ onstart:
 onsuccess:
     _remove_stale()
     _cancel_scheduler_timers()
+    print_where_results()
 
 
 onerror:

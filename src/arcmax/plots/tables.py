@@ -34,8 +34,8 @@ def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:
     row, ``m^(1-p) s^(p-2)`` for the row's p (``1/s`` linear, ``1/m`` quadratic; see
     :func:`arcmax.plots.labels.n_unit`), so its unit header says "per row".  The page fits
     its window: column names break at their underscores, and a table still wider scrolls
-    sideways inside the page, its first column (the model) staying in view.  At most :data:`HTML_MAX_ROWS` rows are shown, and the page
-    says so when the table is longer.
+    sideways inside the page, its first column (the model) staying in view.  At most
+    :data:`HTML_MAX_ROWS` rows are shown, and the page says so when the table is longer.
     """
     import html
 

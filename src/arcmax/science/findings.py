@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: The exponents of the published weak-drag table (issue 9).
+#: The exponents of the published weak-drag table (the README's).
 WEAK_DRAG_P = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)
 #: The exponents of the strong-drag table, and the beta windows of their fits.
 ASYMPTOTIC_P = (0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0)

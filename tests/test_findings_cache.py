@@ -105,3 +105,35 @@ def test_two_studies_at_once_both_get_complete_files(tmp_path: Path) -> None:
     for study in ("a", "b"):
         for name in findings.GENERAL_FILES:
             assert (tmp_path / study / name).read_bytes() == (kept / name).read_bytes()
+
+
+def test_a_second_study_in_the_same_clone_reuses_the_shared_findings(
+    small_run: Path, tmp_path: Path
+) -> None:
+    """The workflow: the small study computed the general findings into results/_shared; a
+    second study in the same folder copies them (its findings_general job says so) and its
+    run, stale-output cleanup included, leaves the shared folder as it was."""
+    import shutil
+
+    from workflow_helpers import make_project, run_snakemake
+
+    project = make_project(tmp_path / "clone")
+    shared = small_run / "results" / "_shared"
+    assert "computed into" in (small_run / "logs" / "small" / "findings_general.log").read_text()
+    shutil.copytree(shared, project / "results" / "_shared")
+    (project / "tiny.yaml").write_text(
+        "study: tiny\ngrid:\n  model: [vacuum, linear]\n  n: [1.0]\n  v0: [1.0]\n"
+    )
+    done = run_snakemake(
+        project, "results/tiny/findings/findings.md", "--cores", "2", configfile="tiny.yaml"
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    log = (project / "logs" / "tiny" / "findings_general.log").read_text()
+    assert "reused from results/_shared/findings/" in log
+    (key,) = [p.name for p in (project / "results" / "_shared" / "findings").iterdir()]
+    assert key == findings.general_key()
+    for name in findings.GENERAL_FILES:
+        small = (small_run / "results" / "small" / "findings" / name).read_bytes()
+        assert (project / "results" / "tiny" / "findings" / name).read_bytes() == small, name
+    md = (project / "results" / "tiny" / "findings" / "findings.md").read_text()
+    assert md.startswith("## Findings: tiny") and md.count("### Weak drag") == 1

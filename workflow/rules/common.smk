@@ -306,22 +306,17 @@ def get_archive_inputs(wildcards):
     }
 
 
-FINDINGS_TABLES = (
-    "weak_drag.csv",
-    "critical_exponents.csv",
-    "asymptotics.csv",
-    "convergence.csv",
-    "degrees_needed.csv",
-    "approx_errors.csv",
-    "range.csv",
-)
-FINDINGS_FIGURES = ("weak_drag_c1.png", "asymptotics.png", "convergence.png")
+from arcmax.science.findings import GENERAL_FILES, STUDY_FILES as STUDY_FINDINGS
+
+#: The shared cache of the general findings, one folder per arcmax version and inputs
+#: (arcmax.science.findings.cached_general); outside every study's folder, so no study's
+#: stale-output cleanup touches it.
+SHARED_FINDINGS = "results/_shared/findings"
 
 
 def get_findings():
-    """The Findings section of the study, made by the findings rule: text, tables, figures."""
-    names = ("findings.md", "findings.rst", *FINDINGS_TABLES, *FINDINGS_FIGURES)
-    return [f"{RESULTS}/findings/{name}" for name in names]
+    """The Findings section of the study, made by the findings rules: text, tables, figures."""
+    return [f"{RESULTS}/findings/{name}" for name in (*GENERAL_FILES, *STUDY_FINDINGS)]
 
 
 def get_final_targets():
@@ -379,25 +374,39 @@ def _remove_stale(listed=None, record=None):
         )
 
 
+def print_where_results():
+    """The run's last line of our own: where the results are, and how to make the report
+    (with the study's --configfile, so that the report is of this study)."""
+    files = workflow.overwrite_configfiles or ()
+    configs = "".join(f" --configfile {os.path.relpath(path)}" for path in files)
+    print(
+        f"arcmax: results in {RESULTS}/; report: snakemake --report "
+        f"{RESULTS}/report.html{configs}",
+        file=sys.stderr,
+    )
+
+
 def get_report_figures(rule):
     """The PNG figures of a plotting rule, each marked for the report.
 
     Label and caption come from the figure table, arcmax.figures: the entry reads
-    "Figure 5: arc length against launch angle, linear drag".
+    "Figure 05: arc length against launch angle, linear drag" (two digits, so that the
+    report's entries, sorted as text, come in figure order), in the subcategory
+    "Figures 5-7, 9: arc length".
     """
     from pathlib import PurePosixPath
 
     from snakemake.io import report as for_report
 
-    from arcmax.figures import caption_file, figure_label
+    from arcmax.figures import caption_file, report_label, report_subcategory
 
     return [
         for_report(
             path,
             caption=f"../report/{caption_file(PurePosixPath(path).stem)}",
             category="Figures",
-            subcategory=rule.replace("plot_", "").replace("_", " "),
-            labels={"figure": figure_label(PurePosixPath(path).stem)},
+            subcategory=report_subcategory(rule),
+            labels={"figure": report_label(PurePosixPath(path).stem)},
         )
         for path in STUDY.figure_paths(rule, ext=("png",), root="results/{study}")
     ]

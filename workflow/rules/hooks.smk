@@ -1,6 +1,7 @@
-# The run's hooks: the study folder claimed and the --touch check at the start, the stale
-# outputs removed at the end, and the workarounds of two behaviours of Snakemake's scheduler
-# (arcmax.snakemake_workarounds: what each does, why, and the versions it was checked on).
+# The run's hooks: the study folder claimed and the --touch check at the start; the stale
+# outputs removed and where the results are printed at the end; and the workarounds of two
+# behaviours of Snakemake's scheduler (arcmax.snakemake_workarounds: what each does, why, and
+# the versions it was checked on).
 from arcmax.snakemake_workarounds import (
     cancel_scheduler_timers,
     sigterm_off_the_main_thread,
@@ -18,6 +19,7 @@ def arcmax_onstart(log=None):
 def arcmax_onsuccess(log=None):
     _remove_stale()
     cancel_scheduler_timers()
+    print_where_results()
 
 
 def arcmax_onerror(log=None):

@@ -110,6 +110,10 @@ gc.enable()
 #: below 250 MB + ~1 kB a point-angle (394 MB for 800 points at 180 angles).
 SECONDS_PER_POINT_ANGLE = 0.06 / 180
 MB_PER_POINT_ANGLE = 0.001
+#: A cluster's memory limit covers the whole job step: besides the script, the Snakemake
+#: process that runs it there (about 170 MB).  SLURM killed a 9-value shard job at 286 MB
+#: against a 250 MB limit (tests/test_slurm_*.py, memory sampled every second).
+JOB_STEP_MB = 250
 
 
 wildcard_constraints:
@@ -138,8 +142,9 @@ def get_shard_points(wildcards):
 
 
 def get_shard_mem_mb(wildcards):
-    """Memory of a shard job, MB: the interpreter plus its tables."""
-    return 250 + int(
+    """Memory of a shard job, MB: the interpreter plus its tables, and the job step's
+    Snakemake (JOB_STEP_MB)."""
+    return 250 + JOB_STEP_MB + int(
         MB_PER_POINT_ANGLE * len(_shard(wildcards)) * len(STUDY.angles_deg)
     )
 

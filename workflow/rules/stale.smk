@@ -5,6 +5,8 @@
 
 
 onstart:
+    # A SLURM run whose status command would never see a job end (rules/cluster.smk).
+    _check_cluster_status(workflow)
     # Only here is the executor known: `--touch` would bless whatever the folder holds.
     if workflow.touch:
         _refuse_touch_over_other_data()

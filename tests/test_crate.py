@@ -124,14 +124,14 @@ def validator_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-def _validate(crate_dir: Path, cache: Path) -> list[str]:
+def _validate(crate_dir: Path, cache: Path, level: str = "REQUIRED") -> list[str]:
     from rocrate_validator import services
     from rocrate_validator.models import Severity, ValidationSettings
 
     settings = ValidationSettings(
         rocrate_uri=str(crate_dir),
         profile_identifier="workflow-run-crate",
-        requirement_severity=Severity.REQUIRED,
+        requirement_severity=Severity[level],
         offline=True,
         cache_path=str(cache),
     )
@@ -152,6 +152,33 @@ def test_roc_validator_passes_the_workflow_run_crate_at_required_level(
 ) -> None:
     root = _extract(archive, tmp_path)
     assert _validate(root, validator_cache) == []
+
+
+def test_roc_validator_at_recommended_level_finds_only_what_needs_unknown_facts(
+    small_results: Path, members: dict[str, bytes], tmp_path: Path, validator_cache: Path
+) -> None:
+    """At RECOMMENDED: every check passes but those of RECOMMENDED_OPEN (a public address,
+    the person who ran the study, a publisher), on the archive as a reproducible build makes
+    it (SOURCE_DATE_EPOCH set: the run's endTime, a RECOMMENDED property, needs a time)."""
+    from arcmax.data.crate import RECOMMENDED_OPEN
+
+    out = build_study_archive(
+        tmp_path / "dated.tar.gz",
+        root=small_results,
+        files=[str(small_results / n) for n in sorted(_results(members))],
+        config=yaml.safe_load(members["config.yaml"]),
+        sources=[str(path) for path in source_files(REPO)],
+        source_root=REPO,
+        environ={"SOURCE_DATE_EPOCH": "1700000000"},
+    )
+    root = _extract(out, tmp_path / "x")
+    issues = _validate(root, validator_cache, "RECOMMENDED")
+    checks = {issue.split()[1].rstrip(":") for issue in issues}
+    assert checks == set(RECOMMENDED_OPEN), issues
+    # The undated archive of the session lacks only the endTime besides.
+    undated_root = _extract(small_results.parent / f"{STUDY}.tar.gz", tmp_path / "y")
+    undated = _validate(undated_root, validator_cache, "RECOMMENDED")
+    assert {i.split()[1].rstrip(":") for i in undated} == checks | {"process-run-crate-0.5_8.4"}
 
 
 def test_roc_validator_catches_a_crate_without_the_runs_instrument(
@@ -229,9 +256,11 @@ def test_workflow_run_and_parameters(crate: dict, members: dict[str, bytes]) -> 
 
 
 def _encoded(value):
-    """A config value as the crate states it: a mapping inside a list as sorted JSON text."""
+    """A config value as the crate states it: a mapping inside a list as sorted JSON text, a
+    one-element list as its element (JSON-LD reads both alike)."""
     if isinstance(value, list):
-        return [_encoded(v) for v in value]
+        items = [_encoded(v) for v in value]
+        return items[0] if len(items) == 1 else items
     return json.dumps(value, sort_keys=True) if isinstance(value, dict) else value
 
 
@@ -375,6 +404,83 @@ def test_crate_metadata_is_deterministic(members: dict[str, bytes]) -> None:
     assert first == crate_metadata(
         STUDY, dict(reversed(list(inputs.items()))), config, software, results, None
     )
+
+
+# --- where the run ran ------------------------------------------------------------------------
+
+
+def test_slurm_run_lists_the_runs_jobs_from_sacct_else_squeue() -> None:
+    import subprocess
+
+    from arcmax.data.crate import slurm_run
+
+    calls = []
+
+    def stand_in(answers):
+        def run(argv, **kwargs):
+            calls.append(argv)
+            code, out = answers[argv[0]]
+            return subprocess.CompletedProcess(argv, code, out, "")
+
+        return run
+
+    env = {"SLURM_JOB_ID": "12", "SLURM_JOB_NAME": "run-x", "SLURM_CLUSTER_NAME": "c1"}
+    with_accounting = stand_in({"sacct": (0, "9\n10\n12\n"), "squeue": (0, "")})
+    assert slurm_run(env, with_accounting) == {
+        "executor": "slurm",
+        "cluster": "c1",
+        "run_id": "run-x",
+        "job_ids": ["9", "10", "12"],  # by number
+    }
+    assert calls[0][0] == "sacct" and "--name=run-x" in calls[0]
+    # No accounting: sacct fails, squeue (all states) answers.
+    without = stand_in({"sacct": (1, ""), "squeue": (0, "11\n12\n")})
+    assert slurm_run(env, without)["job_ids"] == ["11", "12"]
+    # Neither answers: this job's own id still.
+    neither = stand_in({"sacct": (1, ""), "squeue": (1, "")})
+    assert slurm_run(env, neither)["job_ids"] == ["12"]
+    assert slurm_run({}, neither) is None  # not a SLURM job
+
+
+def test_a_crate_built_in_a_slurm_job_records_executor_and_job_ids(
+    members: dict[str, bytes], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    import os
+    import stat
+
+    # The job's environment and a squeue that knows the run's jobs (no sacct on PATH).
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    squeue = bin_dir / "squeue"
+    squeue.write_text("#!/bin/sh\nprintf '7\\n8\\n21\\n'\n")
+    squeue.chmod(squeue.stat().st_mode | stat.S_IEXEC)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}/usr/bin/false-dir")
+    monkeypatch.setenv("SLURM_JOB_ID", "21")
+    monkeypatch.setenv("SLURM_JOB_NAME", "uuid-1")
+    monkeypatch.setenv("SLURM_CLUSTER_NAME", "arcmax")
+    inputs = {n: d for n, d in members.items() if n not in (CRATE_METADATA, "manifest.json")}
+    config = yaml.safe_load(members["config.yaml"])
+    software = json.loads(members["software.json"])
+    meta = json.loads(
+        crate_metadata(STUDY, inputs, config, software, sorted(_results(inputs)), None)
+    )
+    graph = _graph(meta)
+    action = next(e for e in meta["@graph"] if e.get("@type") == "CreateAction")
+    environment = {graph[i]["name"]: graph[i]["value"] for i in _ids(action["environment"])}
+    assert environment == {
+        "executor": "slurm",
+        "slurm_cluster": "arcmax",
+        "slurm_job_name": "uuid-1",
+        "slurm_job_ids": ["7", "8", "21"],
+    }
+    assert "SLURM jobs 7, 8, 21" in action["description"]
+    extra = next(c for c in meta["@context"] if isinstance(c, dict))
+    assert extra["environment"] == "https://w3id.org/ro/terms/workflow-run#environment"
+    # Built outside SLURM (the session's archive): no environment, the same description stem.
+    session = json.loads(members[CRATE_METADATA])["@graph"]
+    local = next(e for e in session if e.get("@type") == "CreateAction")
+    assert "environment" not in local and "SLURM" not in local["description"]
+    assert action["description"].startswith(local["description"].rstrip("."))
 
 
 # --- verify against the crate ---------------------------------------------------------------

@@ -20,7 +20,15 @@ with Process Run Crate 0.5 and Workflow RO-Crate 1.0) on RO-Crate 1.1, whose JSO
   entities with ``propertyID`` (the column name), ``unitText`` and ``description``, from the
   column table (:mod:`arcmax.data.columns`);
 - licences: the data CC-BY-4.0 (:data:`DATA_LICENSE`), the workflow MIT (the project's);
-- ``citation``: the paper the study reproduces (:data:`PAPER`).
+- ``citation``: the paper the study reproduces (:data:`PAPER`);
+- where it ran, when the archive is built inside a SLURM job (a run through
+  ``profiles/slurm``): the executor, the cluster and the ids of the run's SLURM jobs, as
+  ``PropertyValue`` entities of the run's ``environment`` and in its ``description``
+  (:func:`slurm_run`).  A local run records none: the archive job cannot tell how the other
+  jobs ran.
+
+roc-validator (0.13, profile ``workflow-run-crate``) passes it at REQUIRED; at RECOMMENDED
+it reports only what needs facts the project does not have (:data:`RECOMMENDED_OPEN`).
 
 Determinism: the same inputs give the same bytes (entities in a fixed order, keys sorted).
 Times come from ``SOURCE_DATE_EPOCH`` (seconds since 1970, UTC) when it is set: the crate's
@@ -35,6 +43,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import subprocess
 from collections.abc import Mapping
 from datetime import UTC, datetime
 from pathlib import PurePosixPath
@@ -57,6 +66,8 @@ PROFILES = {
 SHA256_TERM = "http://schema.org/sha256"
 #: IRI of the type of a profile entity (W3C's Profiles Vocabulary, as RO-Crate 1.2 maps it).
 PROFILE_TERM = "http://www.w3.org/ns/dx/prof/Profile"
+#: IRI of a run's ``environment`` (Workflow Run Crate's terms).
+ENVIRONMENT_TERM = "https://w3id.org/ro/terms/workflow-run#environment"
 #: Folder of the archive that holds the workflow's source (root Snakefile and workflow/).
 SOURCE_DIR = "source"
 #: Licence of the study's data (results, figures, data card): SPDX identifier and name.
@@ -79,6 +90,22 @@ PAPER = {
     "year": "2021",
     "doi": "10.4236/ajcm.2021.112007",
 }
+#: The Bioschemas profile the workflow entity follows (Workflow RO-Crate's recommendation).
+COMPUTATIONAL_WORKFLOW_PROFILE = (
+    "https://bioschemas.org/profiles/ComputationalWorkflow/1.0-RELEASE"
+)
+#: roc-validator's RECOMMENDED checks the crate does not meet, and why: each needs a fact the
+#: project does not have (a public web address; who ran the study and publishes it).
+RECOMMENDED_OPEN = {
+    "process-run-crate-0.5_3.2": "arcmax and its workflow have no public web address (url)",
+    "process-run-crate-0.5_5.1": "arcmax and the workflow file have no absolute URI",
+    "process-run-crate-0.5_8.6": "the person who ran the study (the run's agent) is unknown",
+    "ro-crate-1.1_22.2": "the crate's author (who ran the study) is unknown",
+    "ro-crate-1.1_22.3": "the study has no publisher",
+}
+#: Web address of the paper's affiliation.
+AFFILIATION_URL = "https://yk.psu.edu/"
+
 #: Media types by file suffix (IANA names; Parquet's is registered as
 #: application/vnd.apache.parquet).
 MEDIA_TYPES = {
@@ -128,6 +155,57 @@ def source_date_epoch(environ: Mapping[str, str] | None = None) -> int | None:
             f"SOURCE_DATE_EPOCH = {value!r}: must be a non-negative integer (seconds since 1970)"
         )
     return int(value)
+
+
+def slurm_run(
+    environ: Mapping[str, str] | None = None, run: Any = subprocess.run
+) -> dict[str, Any] | None:
+    """Where the run ran, when this process is a SLURM job of it; None otherwise.
+
+    ``snakemake-executor-plugin-slurm`` names every job of a run by the run's id
+    (``SLURM_JOB_NAME``); the jobs of the run so far are asked of ``sacct`` (kept by slurmdbd)
+    and, where it keeps no accounting, of ``squeue --states=all`` (which knows a job until
+    ``MinJobAge`` seconds after it ended, 300 by default).  This job's own id is always
+    among them.
+
+    Returns
+    -------
+    dict or None
+        ``executor`` ("slurm"), ``cluster`` (``SLURM_CLUSTER_NAME``, may be empty),
+        ``run_id`` (the job name) and ``job_ids`` (sorted by number).
+    """
+    env = os.environ if environ is None else environ
+    own, name = env.get("SLURM_JOB_ID", "").strip(), env.get("SLURM_JOB_NAME", "").strip()
+    if not own:
+        return None
+
+    def lines(argv: list[str]) -> set[str]:
+        try:
+            done = run(argv, capture_output=True, text=True, timeout=60)
+        except (OSError, subprocess.TimeoutExpired):
+            return set()
+        if done.returncode != 0:
+            return set()
+        return {line.strip() for line in (done.stdout or "").splitlines() if line.strip()}
+
+    if not name:  # the job step's environment may lack it: ask for this job's name
+        found = lines(["squeue", "--noheader", "--states=all", f"--jobs={own}", "--format=%j"])
+        name = found.pop() if len(found) == 1 else ""
+    ids = {own}
+    queries = (
+        ["sacct", "--noheader", "--allocations", "--parsable2", "--format=JobIDRaw"],
+        ["squeue", "--noheader", "--states=all", "--format=%i"],
+    )
+    for query in queries if name else ():
+        if found := lines([*query, f"--name={name}"]):
+            ids |= found
+            break
+    return {
+        "executor": "slurm",
+        "cluster": env.get("SLURM_CLUSTER_NAME", ""),
+        "run_id": name,
+        "job_ids": sorted(ids, key=lambda i: (len(i), i)),
+    }
 
 
 def column_description(table: str, column: str) -> tuple[str | None, str]:
@@ -272,6 +350,7 @@ def crate_metadata(
             )
         else:
             ident = f"https://pypi.org/project/{name}/{version}/"
+            props["url"] = f"https://pypi.org/project/{name}/"
         apps.append(crate.add(ContextEntity(crate, ident, properties=props)))
     python = crate.add(
         ContextEntity(
@@ -281,6 +360,7 @@ def crate_metadata(
                 "@type": "SoftwareApplication",
                 "name": "Python",
                 "softwareVersion": software.get("python", ""),
+                "url": "https://www.python.org/",
             },
         )
     )
@@ -311,7 +391,7 @@ def crate_metadata(
                 properties={
                     "@type": "PropertyValue",
                     "name": key,
-                    "value": _json_value(value),
+                    "value": _single(_json_value(value)),
                     "exampleOfWork": {"@id": param.id},
                 },
             )
@@ -376,6 +456,7 @@ def crate_metadata(
             "input": [{"@id": p.id} for p in inputs],
             "output": [{"@id": p.id} for p in outputs.values()],
             "softwareRequirements": [{"@id": a.id} for a in [python, *apps]],
+            "conformsTo": {"@id": COMPUTATIONAL_WORKFLOW_PROFILE},
         },
     )
     _fix_profiles(crate)
@@ -407,6 +488,8 @@ def crate_metadata(
         if name == "config.yaml":
             props["exampleOfWork"] = {"@id": config_param.id}
             props["description"] = "the resolved config of the run"
+        if name == "README.md":  # the data card: about the crate as a whole
+            props["about"] = {"@id": "./"}
         entities[name] = crate.add_file(dest_path=name, properties=props)
     if "config.yaml" in entities:
         config_param["workExample"] = {"@id": "config.yaml"}
@@ -418,7 +501,11 @@ def crate_metadata(
         if n.startswith(f"{SOURCE_DIR}/") and n != workflow_name
     ]
 
-    # The run.
+    # The run, and where it ran.
+    description = (
+        f"The run of the arcmax workflow ({workflow_name}) that made the results of study "
+        f"'{study}' from its config (config.yaml)"
+    )
     action_props: dict[str, Any] = {
         "@type": "CreateAction",
         "name": f"Run of the arcmax workflow for study {study}",
@@ -426,19 +513,53 @@ def crate_metadata(
         "object": [{"@id": "config.yaml"}] * ("config.yaml" in entities)
         + [{"@id": pv.id} for pv in values],
         "result": [{"@id": entities[n].id} for n in sorted(results_set)],
-        "actionStatus": {"@id": "http://schema.org/CompletedActionStatus"},
+        # A literal, as Process Run Crate 0.5 writes it (roc-validator checks the string).
+        "actionStatus": "http://schema.org/CompletedActionStatus",
     }
+    cluster = slurm_run()
+    if cluster is not None:
+        where = f" SLURM cluster '{cluster['cluster']}'" if cluster["cluster"] else " SLURM"
+        description += (
+            f", on{where} through Snakemake's slurm executor, as SLURM jobs "
+            + ", ".join(cluster["job_ids"])
+            + f" (job name {cluster['run_id']})"
+        )
+        environment = [
+            crate.add(
+                ContextEntity(
+                    crate,
+                    f"#run-{study}-{key}",
+                    properties={"@type": "PropertyValue", "name": key, "value": value},
+                )
+            )
+            for key, value in (
+                ("executor", cluster["executor"]),
+                ("slurm_cluster", cluster["cluster"]),
+                ("slurm_job_name", cluster["run_id"]),
+                ("slurm_job_ids", cluster["job_ids"]),
+            )
+        ]
+        action_props["environment"] = [{"@id": e.id} for e in environment]
+    action_props["description"] = description + "."
     if epoch is not None:
         action_props["endTime"] = iso_time(epoch)
     action = crate.add(ContextEntity(crate, f"#run-{study}", properties=action_props))
-    crate.root_dataset["mentions"] = [{"@id": action.id}]
+    crate.root_dataset["mentions"] = {"@id": action.id}
 
     # RO-Crate 1.1's context lacks schema.org's sha256 and the profile type (1.2 added both):
     # define them as 1.2 does.
     crate.metadata.extra_terms["sha256"] = SHA256_TERM
     crate.metadata.extra_terms["Profile"] = PROFILE_TERM
+    if cluster is not None:  # Workflow Run Crate's term, beyond RO-Crate 1.1's context
+        crate.metadata.extra_terms["environment"] = ENVIRONMENT_TERM
     document = crate.metadata.generate()
     return (json.dumps(document, indent=2, sort_keys=True, ensure_ascii=False) + "\n").encode()
+
+
+def _single(value: Any) -> Any:
+    """A one-element list as its element: JSON-LD reads both alike, and RO-Crate 1.1 writes
+    the element (the parameter's ``multipleValues`` still says a list is allowed)."""
+    return value[0] if isinstance(value, list) and len(value) == 1 else value
 
 
 def _kind(name: str) -> str:
@@ -467,7 +588,11 @@ def _add_paper(crate) -> dict[str, str]:
         ContextEntity(
             crate,
             "#affiliation-penn-state-york",
-            properties={"@type": "Organization", "name": PAPER["affiliation"]},
+            properties={
+                "@type": "Organization",
+                "name": PAPER["affiliation"],
+                "url": AFFILIATION_URL,
+            },
         )
     )
     author = crate.add(

@@ -33,7 +33,14 @@ from pathlib import Path
 
 import pytest
 import yaml
-from workflow_helpers import REPO, make_project, snakemake_command, tree_digest
+from workflow_helpers import (
+    REPO,
+    assert_same_results,
+    local_rules,
+    make_project,
+    snakemake_command,
+    tree_digest,
+)
 
 sys.path.insert(0, str(Path(__file__).parent / "cluster_standins"))
 import fake_scheduler
@@ -166,11 +173,12 @@ def _declared_jobs(project: Path) -> list[dict[str, object]]:
         env=_env(project),
     )
     assert done.returncode == 0, done.stderr[-3000:]
+    local = local_rules()
     jobs = []
     for block in re.split(r"\n(?=(?:local)?rule \w+:)", done.stdout):
         head = re.match(r"(local)?rule (\w+):", block)
-        if not head or not re.search(r"^\s+output: ", block, re.M):
-            continue  # rules without outputs (all, archive) run locally, never submitted
+        if not head or head.group(2) in local or not re.search(r"^\s+output: ", block, re.M):
+            continue  # localrules, and rules without outputs (all, archive): never submitted
         wildcards = re.search(r"^\s+wildcards: (.*)$", block, re.M)
         logs = re.search(r"^\s+log: (.*)$", block, re.M)
         outputs = re.search(r"^\s+output: (.*)$", block, re.M)
@@ -203,12 +211,9 @@ def _result_files(project: Path) -> dict[str, str]:
 
 
 def test_slurm_and_cluster_generic_runs_are_byte_identical_to_local(runs) -> None:
-    local = _result_files(runs["local"][0])
+    _result_files(runs["local"][0])
     for name in ("slurm", "generic"):
-        assert _result_files(runs[name][0]) == local, name
-        results = runs[name][0] / "results"
-        hidden = [p for p in results.rglob(".*")]
-        assert hidden == [], hidden  # no temporary file left behind
+        assert_same_results(runs[name][0], runs["local"][0], STUDY)  # the crate apart
 
 
 def test_sbatch_gets_each_rules_resources(runs, declared) -> None:

@@ -139,3 +139,36 @@ def job_counts(output: str) -> dict[str, int]:
         if match.group(1) != "total":
             counts[match.group(1)] = int(match.group(2))
     return counts
+
+
+def assert_same_results(project: Path, reference: Path, study: str) -> None:
+    """``results/`` of two runs of a study hold the same bytes: every file, and every member
+    of the archive but its crate (which records where the run ran: a SLURM run's executor and
+    job ids) and ``manifest.json`` (which holds the crate's checksum); no temporary file."""
+    import tarfile
+
+    def members(root: Path) -> dict[str, bytes]:
+        with tarfile.open(root / "results" / f"{study}.tar.gz", "r:gz") as tar:
+            return {m.name: tar.extractfile(m).read() for m in tar if m.isfile()}
+
+    archive = f"{study}.tar.gz"
+    got, want = (tree_digest(p / "results", skip=(archive,)) for p in (project, reference))
+    assert len(want) > 10 and got == want
+    skip = {f"{study}/ro-crate-metadata.json", f"{study}/manifest.json"}
+    have, expected = members(project), members(reference)
+    assert set(have) == set(expected) and skip <= set(expected)
+    assert {n: d for n, d in have.items() if n not in skip} == {
+        n: d for n, d in expected.items() if n not in skip
+    }
+    hidden = list((project / "results").rglob(".*"))
+    assert hidden == [], hidden
+
+
+def local_rules() -> set[str]:
+    """The rules the workflow declares ``localrules``: on a cluster they run beside Snakemake,
+    never as cluster jobs (a dry run with ``--cores`` does not mark them)."""
+    names: set[str] = set()
+    for path in sorted((REPO / "workflow" / "rules").glob("*.smk")):
+        for block in re.findall(r"^localrules:\n((?:[ \t]+\w+,?\n)+)", path.read_text(), re.M):
+            names |= {name.strip(" \t,") for name in block.splitlines() if name.strip()}
+    return names

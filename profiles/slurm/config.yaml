@@ -42,8 +42,23 @@ keep-going: true
 
 # SLURM writes each job's own log to .snakemake/slurm_logs/rule_<rule>/<wildcards>/<id>.log;
 # keep those of failed jobs (the default) and delete those of successful ones.
-# First status check after this many seconds, then as the plugin adapts (at least every 3 min).
-slurm-init-seconds-before-status-checks: 20
+
+# Job states from squeue, not sacct (the plugin's default wherever sacct is installed):
+# - without accounting (no slurmdbd) sacct sees no job ever finish and the run hangs
+#   silently; the workflow stops such a run at its start (arcmax.study.cluster_check);
+# - with accounting, sacct reports a cancelled job as "CANCELLED by <uid>", which the plugin
+#   (2.8) does not recognise as failed, and the run waits for that job forever.
+# squeue shows a finished job for MinJobAge seconds (300 by default); the plugin polls at
+# least every 180 s, and falls back to sacct by itself where MinJobAge is below three first
+# status checks.  Use `--slurm-status-command sacct` where MinJobAge is short and accounting
+# is kept.
+slurm-status-command: squeue
+
+# First status check this many seconds after a submission; the plugin then adds 10 s to the
+# interval after every check in which no job ended, up to 180 s.  A job costs 10-20 s here
+# however small (sbatch, two Snakemake starts, polling: docs/how-to/slurm.md), so the first
+# check comes after about one job's cost.
+slurm-init-seconds-before-status-checks: 10
 
 # Print the shell commands and the reason of each job.
 printshellcmds: true

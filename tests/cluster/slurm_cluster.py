@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -51,12 +53,13 @@ class Cluster:
             raise AssertionError(f"{' '.join(argv)}: exit {done.returncode}: {done.stderr}")
         return done.stdout
 
-    def jobs(self, name: str) -> list[dict[str, str]]:
-        """Every job of the given name that slurmctld still knows (``scontrol show job``)."""
+    def jobs(self, name: str | None = None) -> list[dict[str, str]]:
+        """The jobs slurmctld still knows (``scontrol show job``), of the given name if one
+        is given: every field of each."""
         out = []
         for block in self.run("scontrol", "show", "job", "--oneliner").splitlines():
             fields = dict(re.findall(r"(\w[\w:/]*)=(\S*)", block))
-            if fields.get("JobName") == name:
+            if fields and (name is None or fields.get("JobName") == name):
                 out.append(fields)
         return out
 
@@ -73,6 +76,14 @@ def _env(state: Path) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("SLURM_", "SNAKEMAKE_"))}
     env["SLURM_CONF"] = str(state / "slurm.conf")
     return env
+
+
+def state_folder() -> Path:
+    """A new state folder under the system's temporary folder that munged and mariadbd, which
+    run as their own users, can reach (pytest's temporary folders are private to root)."""
+    path = Path(tempfile.mkdtemp(prefix="arcmax-slurm-"))
+    path.chmod(0o755)
+    return path
 
 
 def start_cluster(state: Path, accounting: bool) -> Cluster:
@@ -100,6 +111,11 @@ def stop_cluster(cluster: Cluster) -> list[str]:
     done = subprocess.run([str(DOWN), str(cluster.state)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     return done.stderr.splitlines()
+
+
+def remove_state(state: Path) -> None:
+    """Delete a state folder once its cluster is down."""
+    shutil.rmtree(state, ignore_errors=True)
 
 
 def daemon_pids(state: Path) -> dict[str, int]:

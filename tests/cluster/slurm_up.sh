@@ -60,6 +60,11 @@ CPUS=$(nproc)
 # RealMemory a little below the machine's, MB: slurmd refuses a node that has less than it says.
 MEM_MB=$(awk '/MemTotal/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
 
+# munged and mariadbd run as their own users and keep their files in STATE_DIR.
+if ! runuser -u munge -- test -x "$STATE"; then
+    echo "slurm_up: $STATE is not reachable by the munge user (a parent folder is private); use a folder under /tmp" >&2
+    exit 1
+fi
 mkdir -p "$STATE"/{pids,log,spool,state,munge}
 rm -f "$STATE"/pids/*.pid
 started=()
@@ -110,7 +115,8 @@ if [ "$ACCOUNTING" = 1 ]; then
     ACCOUNTING_LINES="AccountingStorageType=accounting_storage/slurmdbd
 AccountingStorageHost=localhost
 AccountingStoragePort=$DBD_PORT
-AccountingStorageEnforce=associations"
+AccountingStorageEnforce=associations
+AccountingStoreFlags=job_comment"
 else
     ACCOUNTING_LINES="AccountingStorageType=accounting_storage/none"
 fi

@@ -36,6 +36,7 @@ import yaml
 from workflow_helpers import (
     REPO,
     assert_same_results,
+    job_counts,
     local_rules,
     make_project,
     snakemake_command,
@@ -241,10 +242,12 @@ def test_sbatch_gets_each_rules_resources(runs, declared) -> None:
     assert sorted(s["--cpus-per-task"] for s in steps) == sorted(
         c["--cpus-per-task"] for c in calls
     )
-    # The plugin polled with sacct (available on the stand-in cluster), by the run id.
-    polls = _calls(project, "sacct")
+    # The plugin polled by the run id: with squeue (the profile's status command), or sacct
+    # where it finds MinJobAge too short for squeue (the stand-ins report none).
+    polls = _calls(project, "squeue") + _calls(project, "sacct")
     assert any("--name" in argv and calls[0]["--job-name"] in argv for argv in polls)
-    assert f"{len(calls) + 2} of {len(calls) + 2} steps (100%) done" in log
+    total = len(calls) + 2 + sum(job_counts(log).get(rule, 0) for rule in local_rules())
+    assert f"{total} of {total} steps (100%) done" in log
 
 
 def test_cluster_generic_submits_rule_resources_and_retries_a_failed_job(runs, declared) -> None:

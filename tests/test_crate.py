@@ -416,15 +416,20 @@ def test_slurm_run_lists_the_runs_jobs_from_sacct_else_squeue() -> None:
 
     calls = []
 
+    # In a job step SLURM_JOB_NAME is the step's ("python"): the job's name is asked for.
+    env = {"SLURM_JOB_ID": "12", "SLURM_JOB_NAME": "python", "SLURM_CLUSTER_NAME": "c1"}
+
     def stand_in(answers):
         def run(argv, **kwargs):
             calls.append(argv)
-            code, out = answers[argv[0]]
+            if "--jobs=12" in argv:  # the job's name
+                code, out = answers.get("name", (0, "run-x\n"))
+            else:
+                code, out = answers[argv[0]]
             return subprocess.CompletedProcess(argv, code, out, "")
 
         return run
 
-    env = {"SLURM_JOB_ID": "12", "SLURM_JOB_NAME": "run-x", "SLURM_CLUSTER_NAME": "c1"}
     with_accounting = stand_in({"sacct": (0, "9\n10\n12\n"), "squeue": (0, "")})
     assert slurm_run(env, with_accounting) == {
         "executor": "slurm",
@@ -432,13 +437,15 @@ def test_slurm_run_lists_the_runs_jobs_from_sacct_else_squeue() -> None:
         "run_id": "run-x",
         "job_ids": ["9", "10", "12"],  # by number
     }
-    assert calls[0][0] == "sacct" and "--name=run-x" in calls[0]
+    assert calls[0][0] == "squeue" and "--format=%j" in calls[0]
+    assert calls[1][0] == "sacct" and "--name=run-x" in calls[1]
     # No accounting: sacct fails, squeue (all states) answers.
     without = stand_in({"sacct": (1, ""), "squeue": (0, "11\n12\n")})
     assert slurm_run(env, without)["job_ids"] == ["11", "12"]
-    # Neither answers: this job's own id still.
-    neither = stand_in({"sacct": (1, ""), "squeue": (1, "")})
+    # Neither answers: this job's own id still, and the name from the environment.
+    neither = stand_in({"sacct": (1, ""), "squeue": (1, ""), "name": (1, "")})
     assert slurm_run(env, neither)["job_ids"] == ["12"]
+    assert slurm_run(env, neither)["run_id"] == "python"
     assert slurm_run({}, neither) is None  # not a SLURM job
 
 

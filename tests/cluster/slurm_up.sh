@@ -68,11 +68,17 @@ fi
 mkdir -p "$STATE"/{pids,log,spool,state,munge}
 rm -f "$STATE"/pids/*.pid
 started=()
-cleanup_on_error() {
-    echo "slurm_up: failed; stopping what it started (logs in $STATE/log)" >&2
-    "$HERE/slurm_down.sh" "$STATE" >&2 || true
+READY=0
+# On any failure (set -e exits from inside functions too), stop what this script started.
+on_exit() {
+    local status=$?
+    if [ "$READY" != 1 ] && [ ${#started[@]} -gt 0 ]; then
+        echo "slurm_up: failed; stopping what it started (logs in $STATE/log)" >&2
+        "$HERE/slurm_down.sh" "$STATE" >&2 || true
+    fi
+    exit $status
 }
-trap cleanup_on_error ERR
+trap on_exit EXIT
 
 # Start "$@" in the background with its output in log/<name>.out and its PID in pids/<name>.pid.
 start() {
@@ -116,7 +122,9 @@ if [ "$ACCOUNTING" = 1 ]; then
 AccountingStorageHost=localhost
 AccountingStoragePort=$DBD_PORT
 AccountingStorageEnforce=associations
-AccountingStoreFlags=job_comment"
+AccountingStoreFlags=job_comment
+# The munge socket of connections to slurmdbd (AuthInfo covers the others only).
+AccountingStoragePass=$MUNGE_SOCKET"
 else
     ACCOUNTING_LINES="AccountingStorageType=accounting_storage/none"
 fi
@@ -181,5 +189,5 @@ wait_until slurmctld 30 scontrol ping
 start slurmd /usr/sbin/slurmd -D -f "$SLURM_CONF" -N "$NODE"
 node_idle() { sinfo -h -n "$NODE" -o %T | grep -qx idle; }
 wait_until slurmd 60 node_idle
-trap - ERR
+READY=1
 echo "slurm_up: node $NODE idle ($CPUS CPUs, $MEM_MB MB); daemons: ${started[*]}; SLURM_CONF=$SLURM_CONF" >&2

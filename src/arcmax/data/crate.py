@@ -162,8 +162,9 @@ def slurm_run(
 ) -> dict[str, Any] | None:
     """Where the run ran, when this process is a SLURM job of it; None otherwise.
 
-    ``snakemake-executor-plugin-slurm`` names every job of a run by the run's id
-    (``SLURM_JOB_NAME``); the jobs of the run so far are asked of ``sacct`` (kept by slurmdbd)
+    ``snakemake-executor-plugin-slurm`` names every job of a run by the run's id (this
+    job's name, asked of ``squeue``, else ``sacct``, else ``SLURM_JOB_NAME``); the jobs of the
+    run so far are asked of ``sacct`` (kept by slurmdbd)
     and, where it keeps no accounting, of ``squeue --states=all`` (which knows a job until
     ``MinJobAge`` seconds after it ended, 300 by default).  This job's own id is always
     among them.
@@ -188,9 +189,22 @@ def slurm_run(
             return set()
         return {line.strip() for line in (done.stdout or "").splitlines() if line.strip()}
 
-    if not name:  # the job step's environment may lack it: ask for this job's name
-        found = lines(["squeue", "--noheader", "--states=all", f"--jobs={own}", "--format=%j"])
-        name = found.pop() if len(found) == 1 else ""
+    # Inside a job step SLURM_JOB_NAME is the step's name (srun names it after its command,
+    # "python"), not the job's: ask for the job's.
+    for query in (
+        ["squeue", "--noheader", "--states=all", f"--jobs={own}", "--format=%j"],
+        [
+            "sacct",
+            "--noheader",
+            "--allocations",
+            "--parsable2",
+            f"--jobs={own}",
+            "--format=JobName",
+        ],
+    ):
+        if len(found := lines(query)) == 1:
+            name = found.pop()
+            break
     ids = {own}
     queries = (
         ["sacct", "--noheader", "--allocations", "--parsable2", "--format=JobIDRaw"],

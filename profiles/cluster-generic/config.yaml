@@ -10,6 +10,10 @@
 # The submit command below is for PBS/Torque (qsub); for another scheduler replace it, e.g.
 # LSF:   bsub -n {threads} -M {resources.mem_mb} -W {resources.runtime} -J arcmax.{rule}
 #        -o logs/cluster/%J.out
+# SLURM: sbatch --parsable --job-name=arcmax.{rule} --cpus-per-task={threads}
+#        --mem={resources.mem_mb} --time={resources.runtime} --output=.snakemake/slurm-%j.out
+#        with --cluster-generic-status-cmd profiles/cluster-generic/slurm-status.sh
+#        (tests/test_slurm.py runs the study so on a real SLURM; docs/how-to/slurm.md)
 # Snakemake learns that a job ended from marker files the job script writes on the shared
 # file system; a `cluster-generic-status-cmd` (given the job id, prints running, success or
 # failed) is more robust against jobs killed by the scheduler: add one if your site has it.

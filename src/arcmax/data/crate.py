@@ -124,6 +124,7 @@ MEDIA_TYPES = {
     ".lock": "application/toml",
     ".toml": "application/toml",
     ".py": "text/x-python",
+    ".sh": "application/x-sh",
     ".smk": "text/x-snakemake",
     "": "text/x-snakemake",  # Snakefile
 }

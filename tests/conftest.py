@@ -18,6 +18,8 @@ SLOW_MODULES = frozenset(
         "test_deploy",
         "test_docs_site",
         "test_report",
+        "test_slurm",
+        "test_slurm_accounting",
         "test_workflow",
         "test_workflow_hardening",
     }

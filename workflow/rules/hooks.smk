@@ -1,7 +1,8 @@
-# The run's hooks: the study folder claimed and the --touch check at the start; the stale
-# outputs removed and where the results are printed at the end; and the workarounds of two
-# behaviours of Snakemake's scheduler (arcmax.snakemake_workarounds: what each does, why, and
-# the versions it was checked on).
+# The run's hooks.  At the start: the cluster's status command checked, --touch refused over
+# another study's data, the study folder claimed.  At the end: the stale outputs removed and
+# where the results are printed.  Throughout: the workarounds of two behaviours of Snakemake's
+# scheduler (arcmax.snakemake_workarounds: what each does, why, and the versions it was
+# checked on).
 from arcmax.snakemake_workarounds import (
     cancel_scheduler_timers,
     sigterm_off_the_main_thread,
@@ -9,6 +10,8 @@ from arcmax.snakemake_workarounds import (
 
 
 def arcmax_onstart(log=None):
+    # A SLURM run whose status command would never see a job end (rules/cluster.smk).
+    _check_cluster_status(workflow)
     # Only here is the executor known: `--touch` would bless whatever the folder holds.
     if workflow.touch:
         _refuse_touch_over_other_data()

@@ -135,6 +135,16 @@ class _Panels:
             return np.multiply(u, u, out=out)
         return np.power(u, p, out=out)
 
+    def integrate(self, values: np.ndarray) -> np.ndarray:
+        """The Gauss rule on ``[-1, 1]`` applied to node values ``(order, k)``, per column.
+
+        By ``einsum``, whose sum over the nodes runs in one order for every column of a
+        batch of many, not by BLAS ``gemv``, whose kernels round by blocks of columns:
+        fewer last-bit differences between an element marched alone and in a batch
+        (the optimum's uncertainty compares the two; ``tests/test_optimum_batched.py``).
+        """
+        return np.einsum("j,jk->k", self.w, values)
+
     def scratch(self, k: int, count: int, rows: int | None = None) -> list[np.ndarray]:
         """``count`` contiguous ``(rows, k)`` work arrays (``rows`` = order by default).
 
@@ -179,38 +189,41 @@ class _Panels:
         precision down to the smallest angles.
         """
         k = len(a)
-        z, em, inv, cz, tz, u, f = self.scratch(k, 7)
+        z, em, inv, c2, tz, u, f = self.scratch(k, 7)
         half = 0.5 * (b - a)
         np.multiply(half, self.x, out=z)
         z += 0.5 * (a + b)
         np.expm1(z, out=em)
         np.add(em, 1.0, out=inv)
-        np.divide(1.0, inv, out=inv)
-        np.add(em, inv, out=cz)
-        cz += 1.0
-        cz *= 0.5  # cosh z
+        np.divide(1.0, inv, out=inv)  # e^-z
+        np.add(em, inv, out=c2)
+        c2 += 1.0  # 2 cosh z
         np.multiply(em, inv, out=tz)
         tz += em
-        tz *= 0.5
-        tz /= cz  # tanh z
-        np.multiply(cz, c, out=u)
+        tz /= c2  # tanh z = expm1(z) (1 + e^-z) / (2 cosh z)
+        np.multiply(c2, 0.5 * c, out=u)  # c cosh z
         f = self.power(u, p, out=f)
-        total = (self.w @ f) * half
-        q = np.matmul(self.cum, f, out=z)  # int_a^z at the nodes, in local units
+        total = self.integrate(f) * half
+        q = np.einsum("ij,jk->ik", self.cum, f, out=z)  # int_a^z at the nodes (local units)
         q *= half
         if from_top:
             np.subtract(total, q, out=q)
         q *= pb
         q += q_ref
-        v = self.inverse_root(q, p, out=em)
-        v *= u
-        v2 = np.multiply(v, v, out=inv)
+        if self.closed == 2.0:  # v^2 = (c cosh z)^2 / q, v its root
+            v2 = np.divide(f, q, out=inv)
+            v = np.sqrt(v2, out=em)
+        else:
+            v = self.inverse_root(q, p, out=em)
+            v *= u
+            v2 = np.multiply(v, v, out=inv)
         sums = np.empty((5, k))
-        sums[0] = self.w @ v2
-        sums[1] = self.w @ v
-        sums[2] = self.w @ np.divide(v2, cz, out=f)
+        sums[0] = self.integrate(v2)
+        sums[1] = self.integrate(v)
+        sums[2] = self.integrate(np.divide(v2, c2, out=f))  # v^2 sech z / 2
         dy = np.multiply(v2, tz, out=u)
-        sums[3] = self.w @ dy
+        sums[3] = self.integrate(dy)
+        sums[2] *= 2.0
         sums[:4] *= half
         sums[4] = q_ref + pb * total
         far = a if from_top else b
@@ -340,7 +353,9 @@ def _interpolant_root(med: _Panels, dy: np.ndarray, target: np.ndarray) -> np.nd
     ``F``, kept inside that bracket as they shrink it (bisection when a step leaves it).
     """
     m = dy.shape[1]
-    cumul = np.concatenate([np.zeros((1, m)), med.cum @ dy, (med.w @ dy)[None]])
+    cumul = np.concatenate(
+        [np.zeros((1, m)), np.einsum("ij,jk->ik", med.cum, dy), med.integrate(dy)[None]]
+    )
     nodes = med.ends
     cols = np.arange(m)
     j = np.clip((cumul < target).sum(axis=0) - 1, 0, nodes.size - 2)

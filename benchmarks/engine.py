@@ -1,7 +1,7 @@
 """Engine benchmark: angles per second against a per-angle ``solve_ivp`` baseline.
 
-Run as ``uv run python benchmarks/engine.py``.  For each model (n = v0 = g = 1, p = 1.5 for
-``power``) it measures, in one run on this machine:
+Run as ``uv run python benchmarks/engine.py``.  For each model (n = v0 = g = 1; ``power`` at
+p = 1.5, 0.5 and 3) it measures, in one run on this machine:
 
 - the engine's rate on a sweep of 20,000 angles from 0.5 to 90 degrees (best of 3);
 - the baseline a careful user would write: one ``scipy.integrate.solve_ivp(method="DOP853",
@@ -15,8 +15,11 @@ It also measures the batched entry point :func:`arcmax.engine.dimensionless_flig
 100 log-spaced drag numbers (1e-3 to 1e3) x 180 angles per model (pairs per second), and the
 sweep rate under strong drag (beta = 1e3 and 1e6).
 
-It prints a table and writes ``benchmarks/engine.json``.  ``--small`` runs every measurement
-on a tenth of the sizes, once, and writes nothing (a smoke run for a busy machine).
+It prints a table and writes ``benchmarks/engine.json``, whose ``provenance`` block
+(``benchmarks/provenance.py``) gives the commit, the machine, its load and the command: the
+speeds are this machine's at this load, the ratios are what carries over.  ``--small``
+runs every measurement on a tenth of the sizes, once, and writes nothing (a smoke run for a
+busy machine).
 """
 
 from __future__ import annotations
@@ -38,8 +41,16 @@ from arcmax.engine import dimensionless_flights
 # The DOP853 oracle is test code, not part of the package: import it from the tests.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from dop853_reference import reference_sweep
+from provenance import provenance
 
-CASES = [("vacuum", None), ("linear", None), ("quadratic", None), ("power", 1.5)]
+CASES = [
+    ("vacuum", None),
+    ("linear", None),
+    ("quadratic", None),
+    ("power", 1.5),
+    ("power", 0.5),
+    ("power", 3.0),
+]
 SWEEP_SIZE = 20_000
 BASELINE_SIZE = 200
 KEYS = ("arc_length", "flight_time", "range")
@@ -133,6 +144,7 @@ def main() -> None:
     size, base_size, repeats = SWEEP_SIZE, BASELINE_SIZE, 3
     if args.small:
         size, base_size, repeats = SWEEP_SIZE // 10, BASELINE_SIZE // 10, 1
+    started = provenance()
     theta = np.radians(np.linspace(0.5, 90.0, size))
     subset = theta[:: size // base_size][:base_size]
     rows = []
@@ -164,8 +176,9 @@ def main() -> None:
     print(header)
     print("-" * len(header))
     for r in rows:
+        name = r["model"] if r["p"] is None else f"{r['model']} {r['p']:g}"
         print(
-            f"{r['model']:<10} {r['engine_angles_per_s']:>12,.0f}"
+            f"{name:<10} {r['engine_angles_per_s']:>12,.0f}"
             f" {r['baseline_angles_per_s']:>11,.0f} {r['speedup']:>8,.0f}x"
             f" {r['engine_max_rel_error']:>11.1e} {r['baseline_max_rel_error']:>12.1e}"
         )
@@ -178,6 +191,8 @@ def main() -> None:
     if args.small:
         return
     record = {
+        "benchmark": "engine",
+        "provenance": started,
         "sweep_size": SWEEP_SIZE,
         "baseline_size": BASELINE_SIZE,
         "python": platform.python_version(),

@@ -9,7 +9,7 @@ p = 1.5, 0.5 and 3) it measures, in one run on this machine:
   state, timed on 200 of those angles;
 - the largest relative error in arc length, flight time and range of both, against the
   reference: DOP853 at ``rtol=1e-13`` with flight-scaled absolute tolerances
-  (``tests/dop853_reference.py``), on the same 200 angles.
+  (``tests/references/dop853_reference.py``), on the same 200 angles.
 
 It also measures the batched entry point :func:`arcmax.engine.dimensionless_flights` on
 100 log-spaced drag numbers (1e-3 to 1e3) x 180 angles per model (pairs per second), and the
@@ -40,8 +40,8 @@ from arcmax.engine import dimensionless_flights
 
 # The DOP853 oracle is test code, not part of the package: import it from the tests.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from dop853_reference import reference_sweep
 from provenance import provenance
+from references.dop853_reference import reference_sweep
 
 CASES = [
     ("vacuum", None),

@@ -11,7 +11,8 @@ per point of
   :func:`arcmax.sweep_arrays` call per point, as the pipeline computes it;
 - ``batched``: :func:`arcmax.optima` over all points, built-in bracket grid;
 - ``batched_sweep``: the same, bracketed by the sweep's angles and arc lengths;
-- ``scalar``: a per-point scalar optimiser (``tests/optimum_reference.py``), on a subset;
+- ``scalar``: a per-point scalar optimiser (``tests/references/optimum_reference.py``), on a
+  subset;
 
 and the largest difference in ``theta*`` between the batched and the scalar optimiser on that
 subset, over the points whose maximum is resolved (uncertainty < 1e-8 degrees) and over the
@@ -33,8 +34,8 @@ import numpy as np
 import arcmax
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from optimum_reference import reference_optimum
 from provenance import provenance
+from references.optimum_reference import reference_optimum
 
 CASES = [("vacuum", None), ("linear", None), ("quadratic", None), ("power", 0.5), ("power", 1.5)]
 ANGLES = np.radians(np.arange(0.5, 90.01, 0.5))  # 180 angles

@@ -45,7 +45,7 @@ SLOW_TESTS = frozenset(
         "test_plots::test_trajectory_figures_have_no_blank_bands_and_keep_their_panels",
         "test_plots::test_summary_figures_at_1e5_points_are_fast_and_legible",
         "test_plots::test_fig4_wraps_into_at_most_three_columns_and_keeps_its_title",
-        "test_reliability_round2::test_a_path_beyond_the_step_budget_is_refused_with_a_message",
+        "test_trajectory::test_a_path_beyond_the_step_budget_is_refused_with_a_message",
         "test_reruns::test_engine_changes_and_version_bumps_rerun_the_shards",
         "test_run_environment::test_a_clone_whose_interpreter_path_has_a_space_stops_before_any_job",
         "test_run_environment::test_a_working_directory_without_config_says_why",

@@ -10,8 +10,8 @@ import itertools
 import mpmath as mp
 import numpy as np
 import pytest
-from dop853_reference import reference_sweep
-from mp_reference import mp_flight, mp_flight_z
+from references.dop853_reference import reference_sweep
+from references.mp_reference import mp_flight, mp_flight_z
 
 import arcmax
 from arcmax.core.hodograph import hodograph_flight

@@ -5,6 +5,7 @@ Kinds of check: refusals with their messages (masked arrays, misaligned pandas S
 float16), closed forms through the accepted paths, and the engine's traced memory.
 """
 
+import math
 import tracemalloc
 
 import numpy as np
@@ -13,6 +14,8 @@ import pytest
 
 import arcmax
 import arcmax.api as api
+from arcmax.cli import main
+from arcmax.params import THETA_MIN_RAD
 
 
 @pytest.mark.parametrize(
@@ -88,3 +91,21 @@ def test_sweep_arrays_calls_the_engine_in_bounded_blocks(monkeypatch):
     for name in arcmax.SWEEP_COLUMNS:
         # the engine's values may differ in the last bit with the batch (1e-15 measured)
         np.testing.assert_allclose(blocks[name], whole[name], rtol=1e-13, err_msg=name)
+
+
+def test_angles_in_degrees_below_the_smallest_are_refused(capsys) -> None:
+    with pytest.raises(ValueError, match="theta_deg must be at least 1e-100 radians"):
+        arcmax.sweep("linear", theta_deg=[1e-160], n=1.0)
+    with pytest.raises(ValueError, match="theta_deg must be real numbers"):
+        arcmax.sweep("linear", theta_deg=["30"], n=1.0)
+    assert main(["sweep", "--model", "quadratic", "--n", "1", "--angles", "1e-300"]) == 2
+    assert "at least 1e-100 radians" in capsys.readouterr().err
+    # Just above the smallest angle the small-angle limit L/theta -> 2 v0^2/g holds.
+    smallest = math.degrees(THETA_MIN_RAD) * 2
+    frame = arcmax.sweep("quadratic", theta_deg=[smallest], n=1.0)
+    assert frame["arc_length"][0] / frame["theta_rad"][0] == pytest.approx(2.0, rel=1e-12)
+
+
+def test_huge_integers_are_refused_not_overflowed() -> None:
+    with pytest.raises(ValueError, match="n must be a finite real number"):
+        arcmax.optimum("linear", n=10**400)

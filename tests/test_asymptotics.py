@@ -186,7 +186,7 @@ def test_limit_below_vertical_against_an_independent_reference(p, bracket):
     """The limit theta_inf(p > 2) of the Findings (fitted on the engine's betas 10 to 1e6)
     covers the limit of an independent solver's optima at beta = 1e10, 1e12, 1e14
     (Aitken).  The fit with gamma free had put p = 3 at 70.450 +- 0.040, 0.042 below it."""
-    from variational_reference import aitken, theta_max_deg
+    from references.variational_reference import aitken, theta_max_deg
 
     from arcmax.science import findings
 

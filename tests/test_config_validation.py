@@ -1,4 +1,4 @@
-"""Bad config, everywhere it enters : schema, common.smk and arcmax.study.
+"""Bad config, everywhere it enters: schema, common.smk and arcmax.study.
 
 Each case is a small config under tests/configs/bad/ merged onto config/config.yaml, as a user's
 ``--configfile`` is.  Every case is checked against :func:`arcmax.study.load_study` (what
@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import re
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import pytest
 import yaml
@@ -729,3 +730,26 @@ def test_a_sheet_cell_that_is_no_number_says_so(tmp_path, cell, message) -> None
     with pytest.raises(ConfigError) as info:
         load_study(merge_onto_default({"grid_sheet": str(sheet)}), SCHEMA, SHEET_SCHEMA)
     assert str(info.value).endswith(f"row 1: {message}"), str(info.value)
+
+
+def _study_with(overlay: dict, tmp_path: Path):
+    from snakemake.utils import update_config
+
+    config = yaml.safe_load((REPO / "config/config.yaml").read_text())
+    update_config(config, overlay)
+    if "grid_sheet" in overlay:
+        config.pop("grid", None)
+    return load_study(config, SCHEMA, SHEET_SCHEMA, base_dir=tmp_path)
+
+
+def test_an_empty_grid_sheet_is_one_config_error(tmp_path: Path) -> None:
+    (tmp_path / "empty.tsv").write_text("")
+    with pytest.raises(ConfigError, match="the file is empty"):
+        _study_with({"grid_sheet": "empty.tsv"}, tmp_path)
+
+
+def test_config_angles_below_the_smallest_are_refused(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match=r"angles.start = 1e-160: must be at least"):
+        _study_with({"angles": {"start": 1e-160, "stop": 1e-160, "step": 1.0}}, tmp_path)
+    with pytest.raises(ConfigError, match=r"plots.trajectory_angles\[0\] = 1e-160"):
+        _study_with({"plots": {"trajectory_angles": [1e-160, 30.0]}}, tmp_path)

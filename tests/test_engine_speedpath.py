@@ -12,7 +12,7 @@ loss of digits in the fast path shows here before it reaches the promise.
 
 import numpy as np
 import pytest
-from mp_reference import mp_flight_z
+from references.mp_reference import mp_flight_z
 
 from arcmax.core import hodograph
 from arcmax.core.hodograph import hodograph_flight

@@ -10,7 +10,7 @@ amplified rounding by ``(beta s)^2`` (5.6e-11 at beta = 1e6, 30 deg).
 
 import numpy as np
 import pytest
-from mp_reference import mp_flight_z, mp_vertical
+from references.mp_reference import mp_flight_z, mp_vertical
 
 from arcmax.engine import dimensionless_flights
 from arcmax.params import BETA_MAX

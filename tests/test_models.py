@@ -94,7 +94,7 @@ def test_every_model_of_the_table_meets_the_stated_accuracy(model: str, p: float
     reference (:mod:`arcmax.reference`) to 1e-9 relative, the engine's stated 1e-10 plus the
     reference's own error.
     """
-    from dop853_reference import reference_sweep
+    from references.dop853_reference import reference_sweep
 
     from arcmax import sweep
 

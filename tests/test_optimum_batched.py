@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from optimum_reference import reference_optimum
+from references.optimum_reference import reference_optimum
 
 import arcmax
 

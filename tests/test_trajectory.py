@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+import arcmax
 from arcmax.engine import evaluate
 from arcmax.params import make_medium
 
@@ -129,3 +130,31 @@ def test_linear_paths_hold_their_accuracy_under_weak_drag(n, v0, g) -> None:
     extent = v0 * v0 / g
     np.testing.assert_allclose(frame["x"], want_x, rtol=0, atol=1e-14 * extent)
     np.testing.assert_allclose(frame["y"], want_y, rtol=0, atol=1e-14 * extent)
+
+
+def test_stiff_trajectories_finish_and_land() -> None:
+    """p = 0.25 under strong drag: the fall at terminal speed is stiff (it took DOP853 minutes);
+    the path must end where the engine says (range 0 for the vertical throw)."""
+    frame = arcmax.trajectory("power", np.pi / 2, n=10.0, p=0.25, samples=50)
+    flight = arcmax.sweep("power", [np.pi / 2], n=10.0, p=0.25)["flight_time"][0]
+    assert frame["t"].iloc[-1] == pytest.approx(flight, rel=1e-12)
+    assert abs(frame["x"].iloc[-1]) < 1e-12 and frame["y"].iloc[-1] == 0.0
+    height = arcmax.sweep("power", [np.pi / 2], n=10.0, p=0.25)["max_height"][0]
+    assert (frame["y"] <= height * (1 + 1e-9)).all() and (frame["y"] >= -1e-12).all()
+
+
+def test_a_path_beyond_the_step_budget_is_refused_with_a_message() -> None:
+    with pytest.raises(RuntimeError, match="integration steps"):
+        arcmax.trajectory("power", np.radians(89.0), n=1e6, p=0.25, samples=10)
+    with pytest.raises(ValueError, match=r"samples must be an integer in \[2, 100000\]"):
+        arcmax.trajectory("linear", 1.0, n=1.0, samples=10**12)
+
+
+@pytest.mark.parametrize(("model", "p"), [("quadratic", None), ("power", 0.5), ("power", 3.0)])
+def test_integrated_paths_land_at_the_engines_range(model: str, p: float | None) -> None:
+    """The Radau path (an independent method) ends at the hodograph engine's range."""
+    theta = np.radians([20.0, 60.0])
+    frame = arcmax.trajectory(model, theta, n=2.0, p=p, samples=20)
+    ends = frame.groupby("theta_rad")["x"].last().to_numpy()
+    expected = arcmax.sweep(model, theta, n=2.0, p=p)["range"].to_numpy()
+    assert ends == pytest.approx(expected, rel=1e-8)

@@ -14,7 +14,7 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
-from mp_reference import mp_flight, mp_linear_theta_max_deg
+from references.mp_reference import mp_flight, mp_linear_theta_max_deg
 
 from arcmax.api import optima
 from arcmax.engine import dimensionless_flights

@@ -46,17 +46,16 @@ Method
    ``(N eps F / h + |D(2h)| / 15) / |F''|``, reported in degrees, with ``N`` a
    measured bound on the engine's noise in ``F`` between nearby angles
    (``ObjectiveSpec.noise_ulps``).  Arc length: ``N = 128``; against a 40-digit mpmath
-   ``theta*`` at 27 resolved points of every model, the error reached 3.1 times the
-   uncertainty that ``N = 16`` gave (quadratic drag, ``beta = 800``) and is at most 0.39
-   times this one (the worst four are ``tests/test_uncertainty.py``).  Range: ``N = 16``;
-   against the closed form of linear drag (Lambert W) at 60 drag numbers from 0.01 to 1000,
-   the error is at most 0.16 times the uncertainty.  Near the vertical (linear drag at
-   ``beta`` 4.5-24, against the root of ``dL/dtheta`` from its closed-form velocity) the
-   step of a quarter of ``delta`` and no correction had left errors up to 5.8e-5 degrees
-   against a reported 1.8e-8; now they are below 5e-7, inside the reported uncertainty.
-   Where the second difference is not negative (its noise, at a maximum flatter than
-   double precision resolves, next to the vertical) the uncertainty is the flat width of
-   step 4 instead: it had been unbounded.
+   ``theta*`` at 27 resolved points of every model the error is at most 0.39 times the
+   uncertainty (``N = 16`` would not bound it: the error reaches 3.1 times that
+   uncertainty for quadratic drag at ``beta = 800``; the worst four are
+   ``tests/test_uncertainty.py``).  Range: ``N = 16``; against the closed form of linear
+   drag (Lambert W) at 60 drag numbers from 0.01 to 1000, the error is at most 0.16 times
+   the uncertainty.  Near the vertical (linear drag at ``beta`` 4.5-24, against the root of
+   ``dL/dtheta`` from its closed-form velocity) the errors are below 5e-7 degrees, inside
+   the reported uncertainty.  Where the second difference is not negative (its noise, at a
+   maximum flatter than double precision resolves, next to the vertical) the uncertainty is
+   the flat width of step 4 instead, so it is always bounded.
 4. **Near the vertical** (arc length only).  ``L`` is even about the vertical, so 90 degrees is
    always stationary; under strong drag the maximum lies within 1e-3 degrees of it, or at it.
    Where the bracket's argmax is 90 degrees, a grid in the distance from the vertical
@@ -70,8 +69,9 @@ Method
 Accuracy: ``theta*`` within 1e-5 degrees (in practice ~1e-9) wherever the objective's values
 are accurate to ~1e-13 relative, as the engine's are; the reported uncertainty exceeds 1e-5
 degrees only where the arc length's maximum is flatter than double precision resolves (near
-the vertical under strong drag).  This is the per-point algorithm of arcmax 0.1, run on arrays:
-the tests check that both give the same angles and uncertainties.  The range's maximum
+the vertical under strong drag).  The algorithm runs on arrays of points; the tests check that
+it gives the same angles and uncertainties as the same steps run point by point
+(``tests/references/optimum_reference.py``).  The range's maximum
 flattens under very strong drag (the range tends to ``1/beta`` whatever the angle), and its
 reported uncertainty grows with it: ~2e-9 degrees at ``beta = 1e3``, ~5e-7 at ``1e6``.
 
@@ -102,12 +102,12 @@ DIFF_STEP = 1e-3
 #: The difference step is at most this fraction of the distance from the vertical.  There
 #: ``L`` is not analytic (it goes as ``delta^2 ln delta`` in ``delta = pi/2 - theta``): the
 #: Taylor series about ``theta`` reaches only ``delta``, and the difference's truncation error
-#: grows as ``(h / delta)^4``.  With a quarter (arcmax 0.1) linear drag's optimum at
-#: ``beta = 12`` came out 5.8e-5 degrees low (its reported uncertainty: 1.8e-8); with a 16th
-#: and the truncation correction of :func:`_polish`, 5e-9 high.  A smaller step costs
+#: grows as ``(h / delta)^4``.  With a 16th and the truncation correction of
+#: :func:`_polish`, linear drag's optimum at ``beta = 12`` is 5e-9 degrees from the closed
+#: form (a quarter would leave 5.8e-5 degrees, far outside the uncertainty).  A smaller step costs
 #: resolution where the noise term dominates, the last 1e-3 degrees before the vertical.
 VERTICAL_STEP = 1.0 / 16.0
-#: Tolerances of the root of the slope (absolute and relative, radians), as in arcmax 0.1.
+#: Tolerances of the root of the slope (absolute and relative, radians).
 ROOT_XTOL = 1e-14
 ROOT_RTOL = 1e-14
 #: Tolerance of the golden-section search near the vertical, radians.
@@ -180,7 +180,7 @@ def _spec(
     )
 
 
-#: The objectives.  ``arc_length``: arcmax 0.1's grid (0.5 to 89.5 degrees in steps of 0.5,
+#: The objectives.  ``arc_length``: a grid of 0.5 to 89.5 degrees in steps of 0.5,
 #: then 89.75, 89.9, 89.95, 89.99, 89.999 and 90), closing in on the vertical where strong drag
 #: puts the maximum.  ``range``: the range vanishes at 90 degrees (it is odd about the
 #: vertical) and its maximum moves towards 0 under strong drag (about 0.6 degrees for linear
@@ -188,7 +188,7 @@ def _spec(
 #: There the range varies on the angular scale ``1/beta``, about a tenth of ``theta*``, and the
 #: difference's truncation error grows as ``h^4 beta^3`` (2e-3 degrees for linear drag at
 #: beta = 1000 with h = 1e-3): the range's step is at most ``1e-3 theta`` (error ~1e-11
-#: degrees), the arc length's ``theta/4`` as in arcmax 0.1.
+#: degrees), the arc length's ``theta/4``.
 OBJECTIVES: dict[str, ObjectiveSpec] = {
     "arc_length": _spec(
         [0.5],

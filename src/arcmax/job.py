@@ -60,14 +60,14 @@ TRIM_THRESHOLD_BYTES = 256 * 1024 * 1024
 def keep_freed_memory() -> bool:
     """Let this process reuse the memory it frees instead of returning it to the system.
 
-    The engine works on temporary arrays of a few MB (a block of points by angles by panels).
-    glibc's malloc serves blocks above its mmap threshold with a fresh ``mmap`` and returns
-    free memory at the top of the heap to the system, so temporaries keep costing page
-    faults and page zeroing in the kernel.  With blocks up to :data:`MMAP_THRESHOLD_BYTES`
-    served from the heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a
-    400-point, 180-angle power-law shard took 1.2-1.5 s instead of 1.5-2.1 s (alone and two
-    at once on the 2-core machine), a quarter of the page faults, with about 30 MB more
-    peak memory (253 MB against 224 MB; within the shard rule's ``mem_mb``).
+    A job's numerics and its tables work on temporary arrays of a few MB.  glibc's malloc
+    serves blocks above its mmap threshold with a fresh ``mmap`` and returns free memory at
+    the top of the heap to the system, so temporaries keep costing page faults and page
+    zeroing in the kernel.  With blocks up to :data:`MMAP_THRESHOLD_BYTES` served from the
+    heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a 402-point, 180-angle
+    power-law shard takes 0.69 of the page faults (6,700 against 9,800) at the same peak
+    memory.  The engine itself keeps its work arrays between panels
+    (:meth:`arcmax.core.hodograph._Panels.scratch`), so the time gained is small (about 1%).
 
     Returns ``True`` where it took effect: Linux with glibc, through ``ctypes``.  Elsewhere
     (macOS, Windows, musl) it returns ``False`` and changes nothing.  Under an allocator

@@ -378,3 +378,30 @@ def test_map_columns_interpolate_each_exponent_within_its_own_betas():
         assert values.mask[~inside, j].all() and not values.mask[inside, j].any()
     one = pd.DataFrame([*rows[:7], {"p": 4.0, "beta_key": 1.0, "theta_max_deg": 65.0}])
     assert _columns_on_one_grid(one) is None  # an exponent with one beta: triangulated
+
+
+def test_fig10_marks_the_strong_drag_limit_for_p_above_2():
+    """A dotted line at theta_inf(p) for p = 3 and 4, at the values an independent solver
+    gives (DOP853 with the variational equation, extrapolated from beta = 1e10-1e14:
+    70.4917 and 65.7572 degrees, docs' Findings page); none for p = 1.5 and quadratic drag,
+    whose optimum goes to 90 degrees."""
+    from arcmax.plots.summary import figure_theta_max_vs_beta
+
+    rows = [("vacuum", 0.0, 0.0, 56.4658)]
+    for model, p, theta in (
+        ("quadratic", 2.0, 83.0),
+        ("power", 1.5, 85.0),
+        ("power", 3.0, 69.0),
+        ("power", 4.0, 65.0),
+    ):
+        rows += [(model, p, beta, theta) for beta in (1.0, 10.0, 100.0)]
+    maxima = pd.DataFrame(rows, columns=["model", "p", "beta", "theta_max_deg"])
+    maxima["n"], maxima["v0"] = maxima["beta"], 1.0
+    ax = figure_theta_max_vs_beta(maxima).axes[0]
+    dotted = sorted(
+        line.get_ydata()[0]
+        for line in ax.get_lines()
+        if line.get_linestyle() == ":" and len(set(line.get_ydata())) == 1
+    )
+    assert dotted == pytest.approx([65.7572, 70.4917], abs=1e-4)
+    assert "θ∞(p), β → ∞" in [t.get_text() for t in ax.get_legend().get_texts()]

@@ -183,7 +183,10 @@ FIGURES: tuple[FigureDef, ...] = (
         "top), marker shape the launch speed. Points of different (n, v0) with one beta "
         "coincide: theta* depends on beta alone. Where the study has few beta values, thin "
         "lines show the engine's theta*(beta) for the same models over beta from 1e-3 to "
-        "1e3. The dashed line is the vacuum optimum (beta = 0), 56.4658 degrees.",
+        "1e3. The dashed line is the vacuum optimum (beta = 0), 56.4658 degrees. For "
+        "exponents p from 2.2 to 4 a dotted line in the exponent's colour marks theta_inf(p), "
+        "the limit of theta* as beta grows without bound (the optimum of the flight from "
+        "infinite launch speed); for p <= 2 theta* goes to 90 degrees.",
         "plot_summary",
     ),
     FigureDef(

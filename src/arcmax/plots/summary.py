@@ -22,6 +22,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patheffects import withStroke
 
+from arcmax.core.limit import P_MIN as LIMIT_P_MIN
 from arcmax.models import FREE_EXPONENT_MODELS
 from arcmax.plots.labels import fixed_stem, medium_name, set_title, wrap
 from arcmax.plots.reference import (
@@ -209,6 +210,29 @@ def _exponent_bar(fig: Figure, ax: Any, norm: Normalize) -> Any:
     return bar
 
 
+#: The exponents ``p`` for which Fig. 10 draws the strong-drag limit: those of the limit
+#: problem (:mod:`arcmax.core.limit`), at most :data:`MAX_CURVES` of them (~0.1 s each).
+LIMIT_P_RANGE = (LIMIT_P_MIN, 4.0)
+
+
+def _draw_limits(ax: Any, groups: Sequence[tuple[str, float]], colours: dict) -> bool:
+    """Dotted lines at ``theta_inf(p)``, the optimum from infinite launch speed, for the
+    groups with ``p`` in :data:`LIMIT_P_RANGE` (``p > 2``: there ``theta*`` tends to a limit
+    below 90 degrees).  Returns whether any was drawn."""
+    from arcmax.core.limit import limit_curve
+
+    ps = sorted({p for _, p in groups if LIMIT_P_RANGE[0] <= p <= LIMIT_P_RANGE[1]})
+    ps = _pick_evenly(ps, MAX_CURVES)
+    if not ps:
+        return False
+    theta_inf, _ = limit_curve(np.array(ps))
+    by_p = dict(zip(ps, theta_inf, strict=True))
+    for model, p in groups:
+        if p in by_p:
+            ax.axhline(by_p[p], ls=":", lw=1.2, color=colours[(model, p)], zorder=1)
+    return True
+
+
 def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
     """Fig. 10: theta* against beta = n v0^p / g on a log axis, one colour per model (and p).
 
@@ -219,7 +243,8 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
     the study's own points are joined.  With more than :data:`MAX_NAMED_EXPONENTS`
     exponents of model ``power`` their colour is a scale of p (colour bar) and the legend
     names only the other models, which keep their colours and are drawn above the scale's
-    curves and markers.
+    curves and markers.  For ``p > 2`` a dotted line marks the limit ``theta_inf(p)`` that
+    ``theta*`` tends to as ``beta -> inf`` (:func:`_draw_limits`).
     """
     fig, ax = plt.subplots(figsize=(7.6, 4.8), layout="constrained")
     media = maxima[(maxima["model"] != "vacuum") & (maxima["beta"] > 0)]
@@ -289,6 +314,8 @@ def figure_theta_max_vs_beta(maxima: pd.DataFrame) -> Figure:
             )
     if referenced:
         handles.append(Line2D([], [], ls="-", lw=0.9, color="#777777", label="engine θ*(β)"))
+    if _draw_limits(ax, groups, colours):
+        handles.append(Line2D([], [], ls=":", lw=1.2, color="#777777", label="θ∞(p), β → ∞"))
     if shaped:
         handles += [
             Line2D(

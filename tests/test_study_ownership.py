@@ -17,7 +17,13 @@ import pytest
 import yaml
 from workflow_helpers import make_project, run_snakemake, tree_state
 
-from arcmax.data.ownership import OWNER_FILE, claim, owner_of, ownership_conflict, read_owner
+from arcmax.data.ownership import (
+    claim,
+    owner_of,
+    owner_record,
+    ownership_conflict,
+    read_owner,
+)
 from arcmax.study import ConfigError, require_own_name, take_overwrite
 
 # --- the checks on their own -----------------------------------------------------------------
@@ -72,8 +78,14 @@ def test_ownership_of_a_folder(tmp_path: Path) -> None:
     assert conflict == f"{root.as_posix()} holds the results of a.yaml, not of b.yaml"
     assert not never
     # A record that cannot be read is nobody's.
-    (root / OWNER_FILE).write_text("{not json")
+    owner_record(root).write_text("{not json")
     assert "unknown study files" in ownership_conflict(root, ["a.yaml"], no_call)
+    # The record is kept beside the logs, out of the results folder.
+    assert owner_record(root) == tmp_path / "logs" / "s" / "owner.json"
+    assert not list(root.glob("*.json"))
+    # Results deleted by hand and the record left: a folder without data is anyone's.
+    (root / "maxima.parquet").unlink()
+    assert ownership_conflict(root, ["b.yaml"], no_call) is None
 
 
 def test_owner_paths_are_normalised(tmp_path: Path, monkeypatch) -> None:
@@ -125,7 +137,7 @@ def test_another_study_file_under_the_same_name_is_refused_then_overwrites(
     done = run_snakemake(project, "--cores", "2", "results/twin/maxima.parquet", configfile=first)
     assert done.returncode == 0, done.stderr[-3000:]
     root = project / "results" / "twin"
-    assert json.loads((root / OWNER_FILE).read_text()) == {"sources": ["a.yaml"]}
+    assert json.loads(owner_record(root).read_text()) == {"sources": ["a.yaml"]}
     before = tree_state(root)
 
     second = _write(project, "b.yaml", TWIN_B)
@@ -141,7 +153,7 @@ def test_another_study_file_under_the_same_name_is_refused_then_overwrites(
         assert tree_state(root) == before
 
     # Without the record (a folder unpacked or made by hand), the data still tell.
-    (root / OWNER_FILE).unlink()
+    owner_record(root).unlink()
     done = run_snakemake(project, "-n", "--cores", "2", configfile=second)
     assert done.returncode != 0
     assert "results/twin holds results of another grid: " in done.stderr

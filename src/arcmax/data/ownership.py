@@ -4,8 +4,10 @@ A study writes into ``results/<study>/``, and after every successful run its sta
 cleanup (:mod:`arcmax.data.stale`) deletes the files that the current grid does not make.
 That is right for a study whose own grid changed, and wrong for another study that happens to
 carry the same name: it would overwrite and delete results it did not make.  So a folder
-records its owner, the study files that made it, in :data:`OWNER_FILE`, and a run of other
-study files into that folder is refused before any job runs unless it is told to overwrite.
+records its owner, the study files that made it, in ``logs/<study>/owner.json``
+(:func:`owner_record`: beside the study's logs, so that the results folder holds only
+results), and a run of other study files into that folder is refused before any job runs
+unless it is told to overwrite.
 
 The owner is the list of config files given with ``--configfile`` (``config/config.yaml``
 for the default study), as paths relative to the working directory, normalised.  The same
@@ -22,8 +24,8 @@ import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-#: The owner record of a study folder, at ``results/<study>/``.
-OWNER_FILE = ".arcmax-study.json"
+#: The file name of a study folder's owner record (:func:`owner_record`).
+OWNER_FILE = "owner.json"
 
 #: The Snakemake option that lets a run replace another study's folder.
 OVERWRITE_OPTION = "--config overwrite=true"
@@ -34,13 +36,21 @@ def owner_of(sources: Sequence[str | os.PathLike[str]]) -> list[str]:
     return [os.path.normpath(os.path.relpath(os.path.abspath(path))) for path in sources]
 
 
+def owner_record(root: str | os.PathLike[str]) -> Path:
+    """Where the owner of the study folder ``root`` = ``<dir>/results/<study>`` is recorded:
+    ``<dir>/logs/<study>/owner.json``."""
+    root = Path(root)
+    return root.parent.parent / "logs" / root.name / OWNER_FILE
+
+
 def read_owner(root: str | os.PathLike[str]) -> list[str] | None:
-    """The study files recorded in ``root``'s :data:`OWNER_FILE`, or None without a record.
+    """The study files recorded as ``root``'s owner (:func:`owner_record`), or None without a
+    record.
 
     A record that cannot be read as a list of paths counts as a record of an unknown owner
     (an empty list), which no run matches.
     """
-    path = Path(root) / OWNER_FILE
+    path = owner_record(root)
     try:
         record = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
@@ -81,6 +91,8 @@ def ownership_conflict(
     str or None
         One line naming the folder and its owner, without the advice on how to proceed.
     """
+    if not has_data(root):
+        return None  # whatever the record says: nothing there to lose
     recorded = read_owner(root)
     where = Path(root).as_posix()
     if recorded is not None:
@@ -88,8 +100,6 @@ def ownership_conflict(
             return None
         made_by = ", ".join(recorded) if recorded else "unknown study files"
         return f"{where} holds the results of {made_by}, not of {', '.join(sources)}"
-    if not has_data(root):
-        return None
     problems = data_problems()
     if not problems:
         return None
@@ -98,10 +108,9 @@ def ownership_conflict(
 
 
 def claim(root: str | os.PathLike[str], sources: Sequence[str]) -> None:
-    """Record ``sources`` as the owner of ``root`` (created if missing), atomically."""
-    root = Path(root)
-    root.mkdir(parents=True, exist_ok=True)
-    path = root / OWNER_FILE
+    """Record ``sources`` as the owner of ``root`` (:func:`owner_record`), atomically."""
+    path = owner_record(root)
+    path.parent.mkdir(parents=True, exist_ok=True)
     if read_owner(root) == list(sources):
         return
     text = json.dumps({"sources": list(sources)}, indent=1) + "\n"

@@ -92,9 +92,11 @@ class StudyConsistency:
 
         With ``foreign_only``, only the signs that the files were made by another grid: a
         ``g`` or angle grid not the config's, points outside its grid, maxima rows of other
-        points; not the versions, missing points or row counts of the config's own grid.
+        points; not the versions, missing points or row counts of the config's own grid, nor
+        a file that cannot be read (a write cut short, or a stray file: no other study's
+        data can be lost in it).
         """
-        out = list(self.read_errors)
+        out = [] if foreign_only else list(self.read_errors)
         config = self.config
         if config is None:
             if not self.metas and self.maxima is None:

@@ -64,7 +64,7 @@ def test_fig10_with_many_exponents_takes_a_colour_scale_and_keeps_named_models()
     assert bar.get_ylabel() == "velocity exponent p of power-law drag"
     assert bar.get_ylim() == pytest.approx((1.25, 4.0))
     texts = _legend_texts(ax)
-    assert texts[1:] == ["linear", "quadratic"], texts
+    assert texts[1:] == ["linear", "quadratic", "θ∞(p), β → ∞"], texts
     assert not any("power" in t for t in texts)
     markers = [line for line in ax.get_lines() if line.get_marker() == "o"]
     named_hex = {MODEL_COLOURS["linear"], MODEL_COLOURS["quadratic"]}
@@ -80,7 +80,14 @@ def test_fig10_with_a_handful_of_exponents_names_each_in_the_legend():
     fig = figure_theta_max_vs_beta(_exponent_study([1.5, 2.5, 3.0]))
     assert len(fig.axes) == 1  # no colour bar
     texts = _legend_texts(fig.axes[0])
-    assert texts[1:] == ["linear", "quadratic", "power p = 1.5", "power p = 2.5", "power p = 3"]
+    assert texts[1:] == [
+        "linear",
+        "quadratic",
+        "power p = 1.5",
+        "power p = 2.5",
+        "power p = 3",
+        "θ∞(p), β → ∞",
+    ]
 
 
 def _diagonal_grid():

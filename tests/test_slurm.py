@@ -225,7 +225,14 @@ def test_slurm_records_each_rules_threads_memory_and_time_limit(runs, cluster) -
         assert job["WorkDir"] == str(run.project)
     # The study-wide figures and Findings ran beside Snakemake, never in the queue.
     local = local_rules()
-    assert local == {"plot_trajectories", "plot_arc_lengths", "plot_summary", "findings"}
+    assert local == {
+        "plot_trajectories",
+        "plot_arc_lengths",
+        "plot_summary",
+        "findings_general",
+        "findings",
+        "remove_stale_outputs",
+    }
     assert not {j["Comment"].split("_wildcards_")[0][5:] for j in jobs} & local
     for rule in local:
         assert f"localrule {rule}:" in run.log

@@ -165,10 +165,16 @@ def assert_same_results(project: Path, reference: Path, study: str) -> None:
 
 
 def local_rules() -> set[str]:
-    """The rules the workflow declares ``localrules``: on a cluster they run beside Snakemake,
-    never as cluster jobs (a dry run with ``--cores`` does not mark them)."""
+    """The rules the workflow declares local (``localrules`` or ``localrule: True``): on a
+    cluster they run beside Snakemake, never as cluster jobs (a dry run with ``--cores`` does
+    not mark them)."""
     names: set[str] = set()
     for path in sorted((REPO / "workflow" / "rules").glob("*.smk")):
-        for block in re.findall(r"^localrules:\n((?:[ \t]+\w+,?\n)+)", path.read_text(), re.M):
+        text = path.read_text()
+        for block in re.findall(r"^localrules:\n((?:[ \t]+\w+,?\n)+)", text, re.M):
             names |= {name.strip(" \t,") for name in block.splitlines() if name.strip()}
+        # and the rules that say so themselves (``localrule: True``)
+        for name, body in re.findall(r"^rule (\w+):\n((?:[ \t]+.*\n|\n)+)", text, re.M):
+            if re.search(r"^[ \t]+localrule: True$", body, re.M):
+                names.add(name)
     return names

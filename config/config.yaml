@@ -77,3 +77,9 @@ plots:
 # into a power of two of shards at or above points / shard_size, so changing one grid value
 # reruns only the shards that hold it.  Lower it for more, smaller jobs (e.g. on a cluster).
 # shard_size: 800
+
+# Which points' sweeps (one row per angle: most of a study's disk) stay in sweeps/ (>= 0;
+# default 1): 1 keeps every point's, k > 1 those of every k-th grid point, 0 none.  The
+# optima, fits, maxima, figures and Findings are of every point whatever it is
+# (workflow/README.md, "Disk use").
+# keep_sweeps: 1

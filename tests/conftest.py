@@ -17,6 +17,7 @@ SLOW_MODULES = frozenset(
         "test_crate",
         "test_deploy",
         "test_docs_site",
+        "test_keep_sweeps",
         "test_report",
         "test_slurm",
         "test_slurm_accounting",

@@ -753,3 +753,17 @@ def test_config_angles_below_the_smallest_are_refused(tmp_path: Path) -> None:
         _study_with({"angles": {"start": 1e-160, "stop": 1e-160, "step": 1.0}}, tmp_path)
     with pytest.raises(ConfigError, match=r"plots.trajectory_angles\[0\] = 1e-160"):
         _study_with({"plots": {"trajectory_angles": [1e-160, 30.0]}}, tmp_path)
+
+
+def test_keep_sweeps_takes_counts_from_zero(tmp_path: Path) -> None:
+    from arcmax.study import kept_points
+
+    study = _study_with({"keep_sweeps": 2}, tmp_path)
+    assert study.keep_sweeps == 2 and study.thins_sweeps
+    assert kept_points(list(range(7)), 3) == [0, 3, 6]
+    assert kept_points(list(range(7)), 1) == list(range(7))
+    assert kept_points(list(range(7)), 0) == []
+    for bad in (-1, 1.5, "all"):
+        with pytest.raises(ConfigError, match="keep_sweeps") as info:
+            _study_with({"keep_sweeps": bad}, tmp_path)
+        assert "\n" not in str(info.value)

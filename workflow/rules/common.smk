@@ -155,7 +155,16 @@ RESULTS = STUDY.root
 # in a function that Snakemake calls per job: the DAG of a 10^5-point study builds in seconds.
 SHARDS = STUDY.shards
 EXPECTED = STUDY.expected_shards()
-SWEEPS = [STUDY.sweep_path(key) for key in SHARDS]
+# The sweep jobs' files, which the fits, maxima and figures read; and the sweep files the
+# study keeps (the same files unless keep_sweeps thins them: then the jobs' files are
+# temporary, under results/<study>/temp/, and keep_sweeps.smk writes the kept ones).
+SWEEPS = [STUDY.work_sweep_path(key) for key in SHARDS]
+KEPT_SWEEPS = [STUDY.sweep_path(key) for key in STUDY.kept_shards]
+SWEEP_OUTPUT = "results/{study}/sweeps/model={model}/shard-{shard}.parquet"
+if STUDY.thins_sweeps:
+    SWEEP_OUTPUT = temp(
+        "results/{study}/temp/sweeps/model={model}/shard-{shard}.parquet"
+    )
 OPTIMA = [STUDY.optimum_path(key) for key in SHARDS]
 MEDIA_SHARDS = sorted({STUDY.shard_of[pt] for pt in STUDY.media})
 # A grid in beta: each point's configured beta (the data's beta column); empty otherwise.
@@ -206,11 +215,19 @@ def get_shard_points(wildcards):
     return [[pt.n, pt.v0, pt.p] for pt in _shard(wildcards)]
 
 
+def get_kept_points(wildcards):
+    """The kept points of a shard (rule keep_sweeps) as [n, v0, p], in the shard's order."""
+    key = (wildcards.model, wildcards.shard)
+    return [[pt.n, pt.v0, pt.p] for pt in STUDY.kept_shards[key]]
+
+
 def get_shard_mem_mb(wildcards):
     """Memory of a shard job, MB: the interpreter plus its tables, and the job step's
     Snakemake (JOB_STEP_MB)."""
-    return 250 + JOB_STEP_MB + int(
-        MB_PER_POINT_ANGLE * len(_shard(wildcards)) * len(STUDY.angles_deg)
+    return (
+        250
+        + JOB_STEP_MB
+        + int(MB_PER_POINT_ANGLE * len(_shard(wildcards)) * len(STUDY.angles_deg))
     )
 
 
@@ -249,7 +266,7 @@ def get_media(wildcards):
 
 def get_media_sweeps(wildcards):
     """The shards holding the points of the single-point figures."""
-    return [STUDY.sweep_path(key) for key in MEDIA_SHARDS]
+    return [STUDY.work_sweep_path(key) for key in MEDIA_SHARDS]
 
 
 def get_media_optima(wildcards):
@@ -298,7 +315,7 @@ def get_workflow_sources(wildcards):
 def get_archive_inputs(wildcards):
     """Every result file of the study: what the archive holds."""
     return {
-        "sweeps": SWEEPS,
+        "sweeps": KEPT_SWEEPS,
         "optima": OPTIMA,
         "fits": [f"{RESULTS}/fits/fits.parquet", f"{RESULTS}/fits/fits.csv"],
         "maxima": [
@@ -327,7 +344,7 @@ def get_findings():
 def get_final_targets():
     """What `snakemake` builds by default: sweeps, fits, maxima, figures and findings."""
     return [
-        *SWEEPS,
+        *KEPT_SWEEPS,
         *OPTIMA,
         f"{RESULTS}/fits/fits.parquet",
         f"{RESULTS}/maxima.parquet",
@@ -339,7 +356,7 @@ def get_final_targets():
 
 def current_outputs():
     """Every file the current grid puts under results/<study>/sweeps, optima and figures."""
-    return {*SWEEPS, *OPTIMA, *STUDY.figure_paths()}
+    return {*KEPT_SWEEPS, *OPTIMA, *STUDY.figure_paths()}
 
 
 def _claim_study_folder():

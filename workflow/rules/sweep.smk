@@ -1,6 +1,6 @@
 rule sweep_shard:
     output:
-        sweep="results/{study}/sweeps/model={model}/shard-{shard}.parquet",
+        sweep=SWEEP_OUTPUT,
         optima="results/{study}/optima/model={model}/shard-{shard}.parquet",
     log:
         "logs/{study}/sweep_shard/model={model}/shard-{shard}.log",

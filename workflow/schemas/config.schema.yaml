@@ -31,6 +31,18 @@ properties:
       ids).  Lower it for more, smaller jobs (e.g. on a cluster).
     minimum: 1
     default: 800
+  keep_sweeps:
+    type: integer
+    description: >-
+      Which grid points' sweeps (one row per angle, most of a study's disk) stay in
+      results/<study>/sweeps/ after the run: 1 keeps every point's; k > 1 keeps those of
+      every k-th grid point (positions 0, k, 2k, ... of the grid's order, that of
+      maxima.parquet); 0 keeps none.  The optima, fits, maxima, figures and Findings are
+      always of every point: the sweep jobs write the full sweeps to results/<study>/temp/,
+      and Snakemake deletes them once those have been made (and makes the ones a later
+      rerun needs again).  For map-scale studies.
+    minimum: 0
+    default: 1
   grid:
     type: object
     description: >-

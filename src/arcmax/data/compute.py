@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 from arcmax.data.columns import OPTIMA_SHARD_COLUMNS, PARAMETER_COLUMNS, SWEEP_SHARD_COLUMNS
 from arcmax.data.shards import POINTS_PER_ROW_GROUP, shard_metadata, write_shard_table
-from arcmax.study import OPTIMUM_OBJECTIVES, GridPoint
+from arcmax.study import OPTIMUM_OBJECTIVES, GridPoint, point_key
 
 if TYPE_CHECKING:  # pragma: no cover
     import numpy as np
@@ -208,3 +208,37 @@ def write_shard(
     sweep, optima = compute_shard(model, shard, points, g, angles_deg, progress, betas)
     write_shard_table(sweep, sweep_path, POINTS_PER_ROW_GROUP * len(angles_deg))
     write_shard_table(optima, optima_path, max(1, len(points)))
+
+
+def write_kept_sweep(
+    full_path: str | os.PathLike[str],
+    kept_path: str | os.PathLike[str],
+    kept: Sequence[GridPoint],
+    g: float,
+    angles_deg: Sequence[float],
+) -> None:
+    """Write the rows of the ``kept`` points of a full sweep shard as a shard of their own.
+
+    The full shard holds its points' rows point after point, in the order of its
+    ``arcmax.points`` metadata, ``len(angles_deg)`` rows each; the kept file holds the
+    rows of ``kept`` (a subset, in that order) with the metadata of a shard of those points
+    (:func:`arcmax.data.shards.shard_metadata`), so every reader, and the checks of
+    ``arcmax verify``, take it as a shard like any other.
+    """
+    import json
+
+    import numpy as np
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(full_path)
+    meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    keys = json.loads(meta["arcmax.points"])
+    position = {key: i for i, key in enumerate(keys)}
+    wanted = [position[point_key(pt)] for pt in kept]
+    count = len(angles_deg)
+    rows = (np.asarray(wanted)[:, None] * count + np.arange(count)).ravel()
+    model, shard = meta["arcmax.model"], meta["arcmax.shard"]
+    out = table.take(rows).replace_schema_metadata(
+        {**meta, **shard_metadata("sweeps", model, shard, kept, g, angles_deg)}
+    )
+    write_shard_table(out, kept_path, POINTS_PER_ROW_GROUP * count)

@@ -8,7 +8,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from arcmax.study import angles_digest, canonical_number, make_point, point_key
+from arcmax.study import angles_digest, canonical_number, kept_points, make_point, point_key
 
 
 class StudyConsistency:
@@ -104,10 +104,13 @@ class StudyConsistency:
             g = canonical_number(float(config["g"]))
             resolved = config["resolved"]
             angles = angles_digest(float(a) for a in resolved["angles_deg"])
-            grid = {
+            ordered = [
                 point_key(make_point(pt["model"], pt["n"], pt["v0"], pt["p"]))
                 for pt in resolved["points"]
-            }
+            ]
+            grid = set(ordered)
+            # The points whose sweeps the study keeps (config key keep_sweeps).
+            kept = set(kept_points(ordered, int(config.get("keep_sweeps", 1))))
         except (KeyError, TypeError, ValueError) as err:
             return [*out, f"config.yaml: not a resolved arcmax config ({err})"]
         holders: dict[str, dict[str, list[str]]] = {"sweeps": {}, "optima": {}}
@@ -161,7 +164,8 @@ class StudyConsistency:
                 f"shards were made by several arcmax versions: {sorted(map(str, versions))}"
             )
         for table, held in holders.items():
-            missing = [] if foreign_only else sorted(grid - set(held))
+            wanted = kept if table == "sweeps" else grid
+            missing = [] if foreign_only else sorted(wanted - set(held))
             if missing:
                 out.append(
                     f"{table}/: no shard holds {len(missing)} point(s) of the config's grid, "

@@ -34,6 +34,21 @@ def data_card(config: Mapping[str, Any], software: Mapping[str, str]) -> str:
     fit_degrees = list(config["fit"]["degrees"])
     degrees = ", ".join(map(str, fit_degrees))
     g = float(config["g"])
+    every = int(config.get("keep_sweeps", 1))
+    kept_note = (
+        ""
+        if every == 1
+        else (
+            "The study kept the sweeps of "
+            + (
+                "no point"
+                if every == 0
+                else f"one grid point in {every} (positions 0, {every}, {2 * every}, ... of "
+                "`maxima`)"
+            )
+            + " (config key `keep_sweeps`); the optima, fits and maxima are of every point.\n\n"
+        )
+    )
 
     def rows(table: str, names: Sequence[str], skip: Sequence[str] = ()) -> str:
         """The card's table of ``names`` (but ``skip``), from the column table."""
@@ -61,7 +76,7 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
 
 ## Files
 
-- `sweeps/model=<m>/shard-<k>.parquet`: the sweeps, one row per (grid point, angle), in
+{kept_note}- `sweeps/model=<m>/shard-<k>.parquet`: the sweeps, one row per (grid point, angle), in
   shard files Hive-partitioned by model; each model's points are hashed into a power of two
   of shards.  Rows are sorted by (n, v0, p, theta); `n`, `v0`, `p`, `g` and `beta` are float
   columns (vacuum has `n = 0`, `p = 0`).  The schema metadata (`arcmax.*` keys) records the

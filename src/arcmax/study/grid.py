@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import zlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from typing import Any
@@ -154,6 +154,7 @@ class Study:
     config: dict[str, Any] = field(compare=False, repr=False)
     betas: tuple[float, ...] = field(default=(), compare=False, repr=False)
     shard_size: int = DEFAULT_SHARD_SIZE
+    keep_sweeps: int = 1
 
     @property
     def root(self) -> str:
@@ -174,6 +175,34 @@ class Study:
         other grid values.  Only non-empty shards are listed; keys are sorted.
         """
         return shard_points(self.points, self.shard_size)
+
+    @property
+    def thins_sweeps(self) -> bool:
+        """Whether the study keeps fewer sweeps than it computes (``keep_sweeps != 1``)."""
+        return self.keep_sweeps != 1
+
+    @cached_property
+    def kept_shards(self) -> dict[tuple[str, str], tuple[GridPoint, ...]]:
+        """The shards whose sweeps are kept, each with its kept points (:func:`kept_points`).
+
+        All of :attr:`shards` for ``keep_sweeps = 1``; shards without a kept point are left
+        out, so ``keep_sweeps = 0`` gives none.
+        """
+        kept = set(kept_points(self.points, self.keep_sweeps))
+        out = {}
+        for key, pts in self.shards.items():
+            mine = tuple(pt for pt in pts if pt in kept)
+            if mine:
+                out[key] = mine
+        return out
+
+    def work_sweep_path(self, shard: tuple[str, str]) -> str:
+        """Where the sweep job writes a shard's full sweep: :meth:`sweep_path`, or for a study
+        that thins its sweeps ``results/<study>/temp/sweeps/...``, a temporary file that
+        Snakemake deletes once the fits, the maxima and the figures have read it."""
+        if not self.thins_sweeps:
+            return self.sweep_path(shard)
+        return self.sweep_path(shard, root=f"{self.root}/temp")
 
     @cached_property
     def beta_of(self) -> dict[GridPoint, float]:
@@ -207,14 +236,15 @@ class Study:
         return angles_digest(self.angles_deg)
 
     def expected_shards(self) -> dict[str, dict[str, Any]]:
-        """What each shard file must hold, by sweep path (optima: same id, ``optima/``).
+        """What each shard file must hold, by the sweep job's path (:meth:`work_sweep_path`;
+        optima: same id, ``optima/``).
 
         ``{"model", "shard", "points": count, "points_sha256": points_digest}``; with
         :attr:`g` and :attr:`angles_sha256` this is what study-wide jobs check every shard's
         metadata against (``arcmax.data.shards``).
         """
         return {
-            self.sweep_path(key): {
+            self.work_sweep_path(key): {
                 "model": key[0],
                 "shard": key[1],
                 "points": len(pts),
@@ -273,6 +303,20 @@ def point_key(point: GridPoint) -> str:
 #: wildcard ``[0-9]{4}``), and the power of two at or below 10^4 is 8192.  Validation refuses
 #: a ``shard_size`` that would need more.
 MAX_SHARDS_PER_MODEL = 8192
+
+
+def kept_points(points: Sequence[GridPoint], every: int) -> list[GridPoint]:
+    """The points whose sweeps a study with ``keep_sweeps = every`` keeps.
+
+    Every point for ``every = 1``; for ``every > 1`` those at positions 0, ``every``,
+    ``2 every``, ... of ``points`` (the grid's order: that of ``config.yaml``'s
+    ``resolved.points`` and of ``maxima.parquet``); none for ``every = 0``.
+    """
+    if every == 1:
+        return list(points)
+    if every <= 0:
+        return []
+    return list(points[::every])
 
 
 def shard_count(points_of_model: int, shard_size: int) -> int:

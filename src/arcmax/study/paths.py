@@ -52,7 +52,7 @@ def study_paths(study: Study) -> list[str]:
             p=_LONGEST_CANONICAL,
         )
         shard = (point.model, "0000")  # shard files: the model and a four-digit id
-        paths += [study.sweep_path(shard), study.optimum_path(shard)]
+        paths += [study.sweep_path(shard), study.work_sweep_path(shard), study.optimum_path(shard)]
         paths.append(f"logs/{name}/sweep_shard/model={point.model}/shard-0000.benchmark.tsv")
     return paths
 

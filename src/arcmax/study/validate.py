@@ -218,6 +218,7 @@ def load_study(
         config=config,
         betas=tuple(betas),
         shard_size=int(config.get("shard_size", DEFAULT_SHARD_SIZE)),
+        keep_sweeps=int(config.get("keep_sweeps", 1)),
     )
     _check_shard_count(study)
     _warn_exponents_in_n(study, axes, warn)

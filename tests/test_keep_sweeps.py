@@ -101,3 +101,23 @@ def test_the_archive_of_a_thinned_study_verifies(runs, capsys):
     assert built.returncode == 0, built.stderr[-3000:]
     archive = project / "results/third.tar.gz"
     assert arcmax_main(["verify", str(archive)]) == 0, capsys.readouterr()
+
+
+def test_a_restored_thinned_study_is_not_recomputed(runs, tmp_path):
+    """The archive's documented restore (extract, then ``--touch`` once) leaves nothing to do:
+    the missing temporary sweeps are not a reason to rerun."""
+    import tarfile
+
+    project, files, _ = runs
+    built = run_snakemake(project, "--cores", "2", "archive", configfile=files["third"])
+    assert built.returncode == 0, built.stderr[-3000:]
+    fresh = make_project(tmp_path / "fresh")
+    (fresh / "results").mkdir()
+    (fresh / files["third"]).write_text((project / files["third"]).read_text())
+    with tarfile.open(project / "results/third.tar.gz") as tar:
+        tar.extractall(fresh / "results", filter="data")
+    touched = run_snakemake(fresh, "--cores", "2", "--touch", configfile=files["third"])
+    assert touched.returncode == 0, touched.stderr[-3000:]
+    dry = run_snakemake(fresh, "-n", "--cores", "2", configfile=files["third"])
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    assert set(job_counts(dry.stdout)) <= {"build_archive", "archive"}, dry.stdout[-3000:]

@@ -232,9 +232,10 @@ def test_slurm_records_each_rules_threads_memory_and_time_limit(runs, cluster) -
         "findings_general",
         "findings",
         "remove_stale_outputs",
+        "keep_sweeps",
     }
     assert not {j["Comment"].split("_wildcards_")[0][5:] for j in jobs} & local
-    for rule in local:
+    for rule in local - {"keep_sweeps"}:  # that one only in a study that thins its sweeps
         assert f"localrule {rule}:" in run.log
 
 

@@ -18,6 +18,7 @@ import asyncio
 import json
 import logging
 import os
+import shlex
 import subprocess
 import sys
 import tarfile
@@ -236,6 +237,12 @@ def test_the_plugins_status_check_reports_a_failed_job(cluster) -> None:
         verdicts = _plugin_verdicts(cluster, name, jobid)
         if verdicts["error"]:
             break
+    if not verdicts["error"]:  # say what the plugin's own query printed
+        from snakemake_executor_plugin_slurm.job_status_query import query_job_status_sacct
+
+        query = shlex.split(query_job_status_sacct(name))
+        shown = subprocess.run(query, capture_output=True, text=True, env=cluster.env)
+        verdicts["query"] = [shlex.join(query), shown.returncode, shown.stdout, shown.stderr]
     assert [j for j, _ in verdicts["error"]] == [jobid] and verdicts["active"] == [], verdicts
 
 

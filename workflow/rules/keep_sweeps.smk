@@ -15,6 +15,10 @@ rule keep_sweeps:
     localrule: True
     conda:
         "../envs/arcmax.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     params:
         kept=get_kept_points,
         angles_deg=get_angles_deg,

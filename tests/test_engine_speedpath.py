@@ -62,6 +62,21 @@ def test_blocks_match_single_elements():
                 assert abs(got / ref - 1) < 1e-14, f"p={p} angle {i} {key}"
 
 
+@pytest.mark.parametrize("p", [2.0, 1.5, 1.0])
+def test_an_angle_alone_equals_it_in_a_batch(p):
+    # Bit for bit: the node sums run in one order for every column (einsum on contiguous
+    # arrays of two columns or more), so an angle's results do not depend on the angles
+    # marched beside it, the block it falls in or the panel at which its neighbours land.
+    theta = np.radians(np.linspace(0.01, 89.99, 20_000))
+    pick = [0, 1, hodograph.BLOCK - 1, hodograph.BLOCK, 7777, 19_999]
+    for beta in (1e-3, 1.0, 1e6):
+        batch = hodograph_flight(theta, beta, p)
+        for i in pick:
+            one = hodograph_flight(theta[i : i + 1], beta, p)
+            for key in (*KEYS, "impact_angle"):
+                assert getattr(batch, key)[i] == getattr(one, key)[0], (beta, i, key)
+
+
 def test_interpolant_root_solves_the_cumulative_integral():
     # Strength 1: for dy a polynomial of degree < order the interpolant is dy itself, so the
     # root of int_-1^x dy = target is known: dy = 1 + x/2 + 3 x^3/10 (positive on [-1, 1])
@@ -74,8 +89,12 @@ def test_interpolant_root_solves_the_cumulative_integral():
         return t + t**2 / 4 + 3 * t**4 / 40
 
     root = np.array([-0.999, -0.5, 0.0, 0.7, 0.999999])
-    got = hodograph._interpolant_root(med, dy, big_f(root) - big_f(-1.0))
+    target = big_f(root) - big_f(-1.0)
+    got = hodograph._interpolant_root(med, dy, target, steps=3)
     assert np.max(np.abs(got - root)) < 1e-14
+    # The landing's first guess (GUESS_STEPS): within the 1e-9 of the width it promises.
+    guess = hodograph._interpolant_root(med, dy, target)
+    assert np.max(np.abs(guess - root)) < 1e-9
 
 
 def test_barycentric_weights_interpolate_a_polynomial():

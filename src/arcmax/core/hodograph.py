@@ -37,7 +37,7 @@ The ascent from ``z0`` down to 0 on panels that grow
 geometrically from width ``1/(p beta)`` (the relaxation scale: ``q`` has a branch point
 ``1/(p beta)`` beyond ``z0``) up to the widest; the descent from 0 until the drop in
 height exceeds ``H``.  In the landing panel the root of the interpolant's height balance is
-the first guess (~1e-10 of the width), one fresh Gauss rule on ``[a, z]`` gives the
+the first guess (1e-9 of the width or better), one fresh Gauss rule on ``[a, z]`` gives the
 integrals there to relative precision, however small ``z - a``, and a second-order Taylor
 step carries them to the root (:func:`_land`).  Far down the descent (``|z| >= 19``, where
 ``tanh z = 1`` and ``cosh z = e^z/2`` in double precision) the speed is known in closed form,
@@ -81,11 +81,13 @@ NEWTON_STEPS = 60
 #: at most this: the second-order series then leaves ``O(1e-18)`` relative.
 LAND_REACH = 1e-6
 #: Newton steps on the panel's interpolant for the landing's first guess (quadratic
-#: convergence from the linear start between node values, ~1e-2 of the width, to ~1e-10).
-GUESS_STEPS = 3
-#: Elements marched together, at most: a panel's node arrays, ``(order, BLOCK)``, then stay
-#: in a core's cache, and no temporary is large enough for the allocator to map fresh pages.
-BLOCK = 1024
+#: convergence from the linear start between node values, ~1e-2 of the width, to 1e-9 of
+#: it or better over the promised domain: one Gauss rule then lands, see :data:`LAND_REACH`).
+GUESS_STEPS = 2
+#: Elements marched together, at most: a panel's fixed cost (some 30 numpy calls, ~30 us) is
+#: then under a tenth of its arithmetic (~120 ns an element), and its node arrays,
+#: ``(order, BLOCK)``, stay in the last-level cache.
+BLOCK = 2048
 #: Hard cap on panels per leg: guards against a parameter regime outside the promise.
 MAX_PANELS = 20000
 
@@ -138,10 +140,11 @@ class _Panels:
     def integrate(self, values: np.ndarray) -> np.ndarray:
         """The Gauss rule on ``[-1, 1]`` applied to node values ``(order, k)``, per column.
 
-        By ``einsum``, whose sum over the nodes runs in one order for every column of a
-        batch of many, not by BLAS ``gemv``, whose kernels round by blocks of columns:
-        fewer last-bit differences between an element marched alone and in a batch
+        By ``einsum``, whose sum over the nodes runs in node order for every column of a
+        C-contiguous array of two columns or more, not by BLAS ``gemv``, whose kernels round
+        by blocks of columns: an element marched alone and in a batch get the same bits
         (the optimum's uncertainty compares the two; ``tests/test_optimum_batched.py``).
+        A lone column would be summed in another order: :meth:`panel` doubles it.
         """
         return np.einsum("j,jk->k", self.w, values)
 
@@ -186,74 +189,91 @@ class _Panels:
         The hyperbolic functions come from one ``expm1``: with ``e = 1 + expm1 z``,
         ``2 cosh z = e + 1/e`` and ``2 sinh z = expm1(z) (1 + 1/e)`` have no cancellation
         for ``z >= 0`` (every ``z`` here is ``|z|``), so ``tanh z`` keeps its relative
-        precision down to the smallest angles.
+        precision down to the smallest angles.  For p = 2 the node values are those of
+        ``(2 cosh z)^2`` and ``q`` is carried in units of ``(c/2)^2``, so that ``v^2 sech z
+        / 2 = 2 cosh z / q`` takes one division.
         """
         k = len(a)
-        z, em, inv, c2, tz, u, f = self.scratch(k, 7)
+        if k == 1:  # as two columns: numpy's reductions sum a lone column in another order
+            pair = (np.repeat(x, 2) for x in (c, p, pb, a, b, q_ref))
+            return tuple(x[..., :1] for x in self.panel(*pair, from_top))
+        z, em, e, inv, c2, u, f = self.scratch(k, 7)
         half = 0.5 * (b - a)
         np.multiply(half, self.x, out=z)
         z += 0.5 * (a + b)
         np.expm1(z, out=em)
-        np.add(em, 1.0, out=inv)
-        np.divide(1.0, inv, out=inv)  # e^-z
-        np.add(em, inv, out=c2)
-        c2 += 1.0  # 2 cosh z
-        np.multiply(em, inv, out=tz)
-        tz += em
-        tz /= c2  # tanh z = expm1(z) (1 + e^-z) / (2 cosh z)
-        np.multiply(c2, 0.5 * c, out=u)  # c cosh z
-        f = self.power(u, p, out=f)
-        total = self.integrate(f) * half
-        q = np.einsum("ij,jk->ik", self.cum, f, out=z)  # int_a^z at the nodes (local units)
-        q *= half
-        if from_top:
-            np.subtract(total, q, out=q)
-        q *= pb
-        q += q_ref
-        if self.closed == 2.0:  # v^2 = (c cosh z)^2 / q, v its root
-            v2 = np.divide(f, q, out=inv)
-            v = np.sqrt(v2, out=em)
+        np.add(em, 1.0, out=e)
+        np.divide(1.0, e, out=inv)  # e^-z
+        np.add(e, inv, out=c2)  # 2 cosh z
+        if self.closed == 2.0:
+            unit = 0.25 * c * c
+            f = np.multiply(c2, c2, out=f)  # (c cosh z)^2 / unit
         else:
-            v = self.inverse_root(q, p, out=em)
+            unit = 1.0
+            f = self.power(np.multiply(c2, 0.5 * c, out=u), p, out=f)  # (c cosh z)^p
+        step = pb * half  # q / unit gained per local unit of the integral of f
+        total = self.integrate(f)
+        q_far = q_ref + unit * step * total
+        q = np.einsum("ij,jk->ik", self.cum, f, out=z)  # int_-1^x at the nodes (local units)
+        q *= -step if from_top else step
+        q += (q_far if from_top else q_ref) / unit  # q / unit at the nodes
+        if self.closed == 2.0:
+            r = np.divide(c2, q, out=e)  # v^2 sech z / 2
+            v2 = np.multiply(r, c2, out=q)
+        else:
+            v = self.inverse_root(q, p, out=e)
             v *= u
-            v2 = np.multiply(v, v, out=inv)
+            v2 = np.multiply(v, v, out=q)
+            r = np.divide(v2, c2, out=c2)
         sums = np.empty((5, k))
         sums[0] = self.integrate(v2)
-        sums[1] = self.integrate(v)
-        sums[2] = self.integrate(np.divide(v2, c2, out=f))  # v^2 sech z / 2
-        dy = np.multiply(v2, tz, out=u)
+        sums[1] = self.integrate(np.sqrt(v2, out=c2) if self.closed == 2.0 else v)
+        sums[2] = self.integrate(r)
+        dy = np.multiply(em, inv, out=f)
+        dy += em  # 2 sinh z
+        dy *= r  # v^2 tanh z
         sums[3] = self.integrate(dy)
         sums[2] *= 2.0
         sums[:4] *= half
-        sums[4] = q_ref + pb * total
+        sums[4] = q_far
         far = a if from_top else b
-        v_far = c * np.cosh(far) * self.inverse_root(sums[4], p)
+        v_far = c * np.cosh(far) * self.inverse_root(q_far, p)
         return sums, v_far, dy
 
 
 def _ascent(
     med: _Panels, c: np.ndarray, p: np.ndarray, pb: np.ndarray, z0: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """March from ``z0`` down to 0; returns the four integrals ``(4, k)`` and ``q(0)``."""
+    """March from ``z0`` down to 0; returns the four integrals ``(4, k)`` and ``q(0)``.
+
+    The running elements' arrays stay contiguous: they are compacted when some reach the
+    apex, not gathered and scattered on every panel.
+    """
     k = len(z0)
-    acc = np.zeros((4, k))
-    q = np.ones(k)
-    top = z0.copy()
-    cap = _max_width(p)
-    width = np.minimum(cap, 1.0 / pb)
-    active = np.arange(k)
+    idx, top, width = np.arange(k), z0, np.minimum(_max_width(p), 1.0 / pb)
+    part, q = np.zeros((4, k)), np.ones(k)
+    acc, q_apex = np.empty((4, k)), np.empty(k)
     for _ in range(MAX_PANELS):
-        if active.size == 0:
-            return acc, q
-        b = top[active]
-        a = np.maximum(b - width[active], 0.0)
-        sums, _, _ = med.panel(c[active], p[active], pb[active], a, b, q[active], from_top=True)
-        acc[:, active] += sums[:4]
-        q[active] = sums[4]
-        top[active] = a
-        width[active] = np.minimum(2.0 * width[active], cap[active])
-        active = active[a > 0.0]
+        a = np.maximum(top - width, 0.0)
+        sums, _, _ = med.panel(c, p, pb, a, top, q, from_top=True)
+        part += sums[:4]
+        q = sums[4]
+        apex = a == 0.0
+        if apex.all() and len(idx) == k:
+            return part, q
+        if apex.any():
+            acc[:, idx[apex]], q_apex[idx[apex]] = part[:, apex], q[apex]
+            if apex.all():
+                return acc, q_apex
+            more = ~apex
+            idx, c, p, pb, a, width, part, q = _keep(more, idx, c, p, pb, a, width, part, q)
+        top, width = a, np.minimum(2.0 * width, _max_width(p))
     raise RuntimeError("ascent did not reach the apex: parameters outside the method's range")
+
+
+def _keep(mask: np.ndarray, *arrays: np.ndarray) -> list[np.ndarray]:
+    """The columns (last axis) of ``arrays`` where ``mask`` holds."""
+    return [x[..., mask] for x in arrays]
 
 
 def _max_width(p: np.ndarray) -> np.ndarray:
@@ -276,17 +296,16 @@ def _land(
 
     The first guess is the root of the integral of the panel's interpolant of the drop
     integrand (``dy``, its values at the nodes), found by safeguarded Newton steps on that
-    polynomial: it is as accurate as the interpolant, ``rho^-order`` of the panel's width
-    (:func:`_interpolant_root`).  A fresh Gauss rule on ``[a, z]`` then gives the integrals
+    polynomial, to 1e-9 of the panel's width or better (:data:`GUESS_STEPS`,
+    :func:`_interpolant_root`).  A fresh Gauss rule on ``[a, z]`` then gives the integrals
     and the speed at ``z`` to relative precision however small ``z - a`` is, and the
     Newton correction ``dz`` of the height equation, taken to second order.  Once ``dz`` is
     within :data:`LAND_REACH` of the integrands' own scale of variation (``|dz| (1 + beta
     v^p + 1/z) <= LAND_REACH``), the integrals and the speed are carried from ``z`` to
     ``z + dz`` by their Taylor series to second order, whose remainder ``O(LAND_REACH^3)``
     is below rounding; otherwise the step is taken (or the bracket bisected) and the rule
-    applied again.  One rule suffices for a guess from the interpolant (~1e-12 of the
-    width); more only where it is poor.  Returns ``z``, the integrals ``(5, k)`` over
-    ``[a, z]`` and the speed at ``z``.
+    applied again.  One rule suffices for a guess from the interpolant; more only where it
+    is poor.  Returns ``z``, the integrals ``(5, k)`` over ``[a, z]`` and the speed at ``z``.
     """
     half = 0.5 * (b - a)
     x = _interpolant_root(med, dy, remaining / half)
@@ -340,7 +359,9 @@ def _land(
     raise RuntimeError("landing root did not converge")  # pragma: no cover
 
 
-def _interpolant_root(med: _Panels, dy: np.ndarray, target: np.ndarray) -> np.ndarray:
+def _interpolant_root(
+    med: _Panels, dy: np.ndarray, target: np.ndarray, steps: int = GUESS_STEPS
+) -> np.ndarray:
     """``x`` in ``[-1, 1]`` where the integral from -1 of the interpolant of ``dy`` is ``target``.
 
     ``dy`` holds values at the panel's nodes (one column per element), ``target`` the
@@ -349,10 +370,14 @@ def _interpolant_root(med: _Panels, dy: np.ndarray, target: np.ndarray) -> np.nd
     are the cumulative sums ``S @ dy``, so ``F`` and its derivative (the interpolant) are
     evaluated anywhere by the barycentric formula on ``{-1, nodes}`` and on the nodes
     (:func:`arcmax.core.quadrature.barycentric_weights`).  The start is linear between the
-    values at the two nodes that bracket the root; then :data:`GUESS_STEPS` Newton steps on
-    ``F``, kept inside that bracket as they shrink it (bisection when a step leaves it).
+    values at the two nodes that bracket the root; then ``steps`` Newton steps on ``F``
+    (:data:`GUESS_STEPS`; each squares the error, down to the interpolant's), kept inside
+    that bracket as they shrink it (bisection when a step leaves it).
     """
+    dy = np.ascontiguousarray(dy)  # einsum sums a column's nodes in another order otherwise
     m = dy.shape[1]
+    if m == 1:  # as two columns, like a lone element's panel (:meth:`_Panels.panel`)
+        return _interpolant_root(med, np.repeat(dy, 2, axis=1), np.repeat(target, 2), steps)[:1]
     cumul = np.concatenate(
         [np.zeros((1, m)), np.einsum("ij,jk->ik", med.cum, dy), med.integrate(dy)[None]]
     )
@@ -366,7 +391,7 @@ def _interpolant_root(med: _Panels, dy: np.ndarray, target: np.ndarray) -> np.nd
     x = lo + (hi - lo) * frac
     values = cumul[:-1]  # F at -1 and at the nodes
     work = med.scratch(m, 2, med.order + 1)
-    for _ in range(GUESS_STEPS):
+    for _ in range(steps):
         resid = _barycentric(med.bary_f, nodes[:-1, None], values, x, work) - target
         slope = _barycentric(med.bary_x, med.x, dy, x, [w[:-1] for w in work])
         lo = np.where(resid < 0, x, lo)
@@ -423,8 +448,8 @@ def hodograph_flight(theta: np.ndarray, beta: float | np.ndarray, p: float | np.
     Elements with ``p`` exactly 1 or 2 are marched in a group per exponent with the closed
     form of ``q``; all other elements, whatever their ``beta`` and ``p``, in one march with
     the Gauss rule for ``q``.  Each element's arithmetic is the same as in a call of its own,
-    except that the panel rules' matrix products may round by blocks of the batch (a few
-    ulps); the same arrays give bit-identical results.
+    to the bit: the sums over a panel's nodes run in one order whatever the batch (see
+    :meth:`_Panels.integrate`).
     """
     theta = np.asarray(theta, dtype=float)
     beta = np.broadcast_to(np.asarray(beta, dtype=float), theta.shape)
@@ -453,70 +478,57 @@ def _blocks(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) ->
 
 
 def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> Flight:
-    """The ascent, descent and landing of every element at once (``p`` per element)."""
+    """The ascent, descent and landing of every element at once (``p`` per element).
+
+    The descent keeps the running elements' state in contiguous arrays, compacted when some
+    land in a panel or reach the terminal tail; the landings found in every panel are
+    solved together at the end (:func:`_land`), from copies of their panels' node values.
+    """
     pb = p * beta
     c = np.cos(theta)
     z0 = np.arcsinh(np.tan(theta))
     k = len(theta)
 
-    up, q_apex = _ascent(med, c, p, pb, z0)
-    height = up[3]
+    up, q = _ascent(med, c, p, pb, z0)
     out = Flight.empty(k)
-    total = up[:3].copy()  # arc length, time, range so far
-    drop = np.zeros(k)
-    q = q_apex.copy()
-    start = np.zeros(k)
-    # First descent panel mirrors the scale of the ascent near the apex.
     cap = _max_width(p)
-    width = np.minimum(cap, np.maximum(z0, 1e-300))
-    v_terminal = beta ** (-1.0 / p)
-    tail_width = np.maximum(cap, MAX_WIDTH / p)
-    active = np.arange(k)
+    # The running elements: index, parameters, apex height, q, terminal speed, widest
+    # panels (before and beyond TAIL_Z), the next panel's width (the first mirrors the
+    # scale of the ascent near the apex) and start, the drop, arc length, time and range.
+    run = [np.arange(k), c, p, pb, up[3], q, beta ** (-1.0 / p), cap]
+    run += [np.maximum(cap, MAX_WIDTH / p), np.minimum(cap, np.maximum(z0, 1e-300))]
+    run += [np.zeros(k), np.zeros(k), up[:3].copy()]
+    landing = []
     for _ in range(MAX_PANELS):
-        if active.size == 0:
-            break
-        ca, pe, pa, a, qa = c[active], p[active], pb[active], start[active], q[active]
-        b = a + width[active]
-        sums, v_b, dy = med.panel(ca, pe, pa, a, b, qa, from_top=False)
-        lands = drop[active] + sums[3] >= height[active]
-        if lands.any():
-            idx = active[lands]
-            z_f, part, v_f = _land(
-                med,
-                ca[lands],
-                pe[lands],
-                pa[lands],
-                a[lands],
-                b[lands],
-                qa[lands],
-                height[idx] - drop[idx],
-                dy[:, lands],
-            )
-            _finish(out, idx, total[:, idx] + part[:3], v_f, z_f)
-        go = ~lands
-        idx = active[go]
-        total[:, idx] += sums[:3, go]
-        drop[idx] += sums[3, go]
-        q[idx] = sums[4, go]
-        start[idx] = b[go]
-        v_t = v_terminal[idx]
-        p_go = pe[go]
-        kappa = (v_t / v_b[go]) ** p_go - 1.0
-        terminal = (b[go] >= TAIL_Z) & (np.abs(kappa) <= KAPPA_TAIL)
+        idx, c, p, pb, height, q, v_t, cap, tail_width, width, a, drop, total = run
+        b = a + width
+        sums, v_b, dy = med.panel(c, p, pb, a, b, q, from_top=False)
+        rest = height - drop
+        drop = drop + sums[3]
+        lands = drop >= height
+        if lands.any():  # landed in [a, b]: the landing's arguments, for one call at the end
+            landing.append(_keep(lands, idx, total, c, p, pb, a, b, q, rest, dy))
+        total = total + sums[:3]
+        kappa = med.power(v_t / v_b, p) - 1.0
+        terminal = (b >= TAIL_Z) & (np.abs(kappa) <= KAPPA_TAIL) & ~lands
         if terminal.any():
-            tdx = idx[terminal]
-            rest = height[tdx] - drop[tdx]
-            part, v_f, z_f = _tail(
-                rest, start[tdx], v_t[terminal], kappa[terminal], p_go[terminal]
-            )
-            _finish(out, tdx, total[:, tdx] + part, v_f, z_f)
-            idx = idx[~terminal]
-        grow = np.where(start[idx] >= TAIL_Z, tail_width[idx], cap[idx])
-        width[idx] = np.minimum(2.0 * width[idx], grow)
-        active = idx
+            at = _keep(terminal, height - drop, b, v_t, kappa, p)
+            part, v_f, z_f = _tail(*at)
+            _finish(out, idx[terminal], total[:, terminal] + part, v_f, z_f)
+        grow = np.minimum(2.0 * width, np.where(b >= TAIL_Z, tail_width, cap))
+        run = [idx, c, p, pb, height, sums[4], v_t, cap, tail_width, grow, b, drop, total]
+        more = ~(lands | terminal)
+        if not more.all():
+            if not more.any():
+                break
+            run = _keep(more, *run)
     else:
         raise RuntimeError("descent did not land: parameters outside the method's range")
-    out.max_height[:] = height
+    if landing:
+        idx, total, *at = [np.concatenate(x, axis=-1) for x in zip(*landing, strict=True)]
+        z_f, part, v_f = _land(med, *at)
+        _finish(out, idx, total + part[:3], v_f, z_f)
+    out.max_height[:] = up[3]
     return out
 
 

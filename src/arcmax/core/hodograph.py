@@ -518,9 +518,9 @@ def _march(med: _Panels, theta: np.ndarray, beta: np.ndarray, p: np.ndarray) -> 
         grow = np.minimum(2.0 * width, np.where(b >= TAIL_Z, tail_width, cap))
         run = [idx, c, p, pb, height, sums[4], v_t, cap, tail_width, grow, b, drop, total]
         more = ~(lands | terminal)
+        if not more.any():
+            break
         if not more.all():
-            if not more.any():
-                break
             run = _keep(more, *run)
     else:
         raise RuntimeError("descent did not land: parameters outside the method's range")

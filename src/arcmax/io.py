@@ -46,6 +46,18 @@ def current_umask() -> int:
     return mask
 
 
+#: The suffix of :func:`atomic_path`'s temporary names, which also start with a dot.
+PARTIAL_SUFFIX = ".tmp"
+
+
+def is_partial(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is named as a file being written by :func:`atomic_output`
+    (``.<final name>.<random>.tmp``): never a result, and never to be deleted by another
+    job while its writer runs.  Parquet readers skip such hidden names too."""
+    name = Path(path).name
+    return name.startswith(".") and name.endswith(PARTIAL_SUFFIX)
+
+
 def atomic_path(final: str | os.PathLike[str]) -> tuple[Path, Path]:
     """Return ``(final, temporary)``: a unique temporary name in the final file's folder.
 
@@ -53,8 +65,16 @@ def atomic_path(final: str | os.PathLike[str]) -> tuple[Path, Path]:
     that infer a format from the suffix must be told the format explicitly.
     """
     final = Path(final)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.", suffix=".tmp", dir=final.parent)
+    for attempt in (1, 2):  # the folder may be removed, empty, between mkdir and mkstemp
+        final.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            fd, tmp = tempfile.mkstemp(
+                prefix=f".{final.name}.", suffix=PARTIAL_SUFFIX, dir=final.parent
+            )
+            break
+        except FileNotFoundError:
+            if attempt == 2:
+                raise
     try:
         # mkstemp creates 0600; give the file the mode open() would (0666 & ~umask).
         os.fchmod(fd, _NEW_FILE_MODE & ~current_umask())

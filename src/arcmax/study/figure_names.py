@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from arcmax.figures import medium_figure_stem
 
-if TYPE_CHECKING:  # pragma: no cover
-    from arcmax.study.grid import GridPoint
+
+class GridPoint(Protocol):
+    """What the stems need of a grid point (:class:`arcmax.study.grid.GridPoint`): the
+    label of its medium."""
+
+    @property
+    def medium_label(self) -> str: ...
 
 
 def trajectory_figure_stem(point: GridPoint) -> str:

@@ -17,7 +17,8 @@ import pytest
 import yaml
 
 from arcmax.cli import main as cli_main
-from arcmax.data.archive import archive_bytes, build_archive, verify_archive
+from arcmax.data.container import archive_bytes, build_archive
+from arcmax.data.verify import verify_archive
 
 
 def _members(data: bytes) -> dict[str, bytes]:
@@ -312,7 +313,7 @@ def test_verify_memory_is_bounded_by_the_metadata_cap(
     """A small archive holding a huge manifest of spaces: not read whole into memory."""
     import tracemalloc
 
-    import arcmax.data.archive as archive
+    import arcmax.data.verify as archive
 
     assert archive.MAX_METADATA_BYTES <= 64 << 20
     monkeypatch.setattr(archive, "MAX_METADATA_BYTES", 1 << 20)

@@ -9,7 +9,7 @@ import json
 import tarfile
 from pathlib import Path
 
-from arcmax.data.archive import verify_archive
+from arcmax.data.verify import verify_archive
 
 
 def test_verify_reports_a_deeply_nested_manifest(tmp_path: Path) -> None:

@@ -28,7 +28,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from arcmax.data.archive import archive_bytes, build_study_archive, source_files, verify_archive
+from arcmax.data.archive import build_study_archive, source_files
+from arcmax.data.container import archive_bytes
 from arcmax.data.crate import (
     CRATE_METADATA,
     DATA_LICENSE,
@@ -38,6 +39,7 @@ from arcmax.data.crate import (
     source_date_epoch,
     table_columns,
 )
+from arcmax.data.verify import verify_archive
 
 STUDY = "small"
 REPO = Path(__file__).resolve().parents[1]

@@ -29,7 +29,8 @@ import yaml
 from workflow_helpers import REPO, job_counts, make_project, run_snakemake
 
 from arcmax.data import archive
-from arcmax.data.archive import REQUIRED_SOURCES, verify_archive
+from arcmax.data.archive import REQUIRED_SOURCES
+from arcmax.data.verify import verify_archive
 
 STUDY = "shards"
 

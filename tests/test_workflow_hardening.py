@@ -448,7 +448,7 @@ def test_restore_then_config_change_never_archives_a_mismatch(
     assert "Traceback" not in touched.stderr
     done = run_snakemake(project, "--cores", "2", "archive", *overwrite, configfile=config)
     if done.returncode == 0:  # then the data were recomputed: config and data must agree
-        from arcmax.data.archive import verify_archive
+        from arcmax.data.verify import verify_archive
 
         assert verify_archive(_results(project) / "small.tar.gz") == []
         return
@@ -460,7 +460,8 @@ def test_restore_then_config_change_never_archives_a_mismatch(
 
 def test_verify_checks_config_against_data(tmp_path: Path, small_run: Path) -> None:
     """An archive whose config.yaml says g = 9.81 over data made with g = 1 fails verify."""
-    from arcmax.data.archive import build_archive, verify_archive
+    from arcmax.data.container import build_archive
+    from arcmax.data.verify import verify_archive
 
     members = _archived_members(small_run)
     assert verify_archive(_results(small_run) / "small.tar.gz") == []
@@ -483,7 +484,8 @@ def test_verify_checks_each_shards_rows_and_id(tmp_path: Path, small_run: Path) 
 
     import pyarrow.parquet as pq
 
-    from arcmax.data.archive import build_archive, verify_archive
+    from arcmax.data.container import build_archive
+    from arcmax.data.verify import verify_archive
 
     members = _archived_members(small_run)
     optima = "optima/model=linear/shard-0000.parquet"
@@ -518,7 +520,9 @@ def test_a_shard_whose_pages_cannot_be_read_is_neither_archived_nor_verified(
     of it verified OK, though pandas and pyarrow cannot read the shard."""
     import pyarrow.parquet as pq
 
-    from arcmax.data.archive import _check_consistent, build_archive, verify_archive
+    from arcmax.data.archive import _check_consistent
+    from arcmax.data.container import build_archive
+    from arcmax.data.verify import verify_archive
 
     members = _archived_members(small_run)
     sweep = "sweeps/model=linear/shard-0000.parquet"

@@ -583,7 +583,7 @@ def _run(args: argparse.Namespace) -> int:
         if not path.is_file():
             what = "is a folder" if path.is_dir() else "no such file"
             raise ValueError(f"verify: {args.archive}: {what}; give a study archive (.tar.gz)")
-        from arcmax.data.archive import verify_archive
+        from arcmax.data.verify import verify_archive
 
         problems = verify_archive(args.archive)
         for line in problems:

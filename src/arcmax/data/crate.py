@@ -50,7 +50,7 @@ from pathlib import PurePosixPath
 from typing import Any
 from urllib.parse import unquote
 
-from arcmax.data.archive import file_digest
+from arcmax.data.container import file_digest
 
 #: File name of the crate's metadata, at the crate root (RO-Crate 1.3, section "Metadata").
 CRATE_METADATA = "ro-crate-metadata.json"
@@ -315,7 +315,7 @@ def crate_metadata(
     epoch : int or None
         ``SOURCE_DATE_EPOCH``, or None (see the module docstring).
     digests : mapping, optional
-        Known ``(sha256, size)`` of members (:func:`arcmax.data.archive.file_digest`), so that
+        Known ``(sha256, size)`` of members (:func:`arcmax.data.container.file_digest`), so that
         large files are hashed once.
 
     Returns

@@ -9,8 +9,8 @@ import pytest
 
 from arcmax.data import columns
 from arcmax.data.compute import compute_shard
-from arcmax.data.crate import column_description
 from arcmax.data.datacard import data_card
+from arcmax.data.file_entities import column_description
 from arcmax.data.tables import fit_table, maxima_table
 from arcmax.study import make_point
 

@@ -29,16 +29,11 @@ import pytest
 import yaml
 
 from arcmax.data.archive import build_study_archive, source_files
+from arcmax.data.build_time import iso_time, source_date_epoch
+from arcmax.data.citation import PAPER
 from arcmax.data.container import archive_bytes
-from arcmax.data.crate import (
-    CRATE_METADATA,
-    DATA_LICENSE,
-    PAPER,
-    crate_metadata,
-    iso_time,
-    source_date_epoch,
-    table_columns,
-)
+from arcmax.data.crate import CRATE_METADATA, DATA_LICENSE, crate_metadata
+from arcmax.data.file_entities import table_columns
 from arcmax.data.verify import verify_archive
 
 STUDY = "small"
@@ -414,7 +409,7 @@ def test_crate_metadata_is_deterministic(members: dict[str, bytes]) -> None:
 def test_slurm_run_lists_the_runs_jobs_from_sacct_else_squeue() -> None:
     import subprocess
 
-    from arcmax.data.crate import slurm_run
+    from arcmax.data.slurm import slurm_run
 
     calls = []
 

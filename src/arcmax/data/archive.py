@@ -15,8 +15,9 @@ import os
 from collections.abc import Mapping
 from pathlib import Path, PurePosixPath
 
+from arcmax.data.build_time import source_date_epoch
 from arcmax.data.container import Source, build_archive, file_digest
-from arcmax.data.crate import CRATE_METADATA, SOURCE_DIR, crate_metadata, source_date_epoch
+from arcmax.data.crate import CRATE_METADATA, SOURCE_DIR, crate_metadata
 
 
 def _check_consistent(config: Mapping[str, object], members: Mapping[str, object]) -> None:

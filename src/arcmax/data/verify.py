@@ -303,7 +303,7 @@ def _check_crate(
     the same ``sha256`` and ``contentSize``, and the crate must describe no other local file.
     Files the manifest check already reported (``flagged``) are not reported twice.
     """
-    from arcmax.data.crate import crate_files
+    from arcmax.data.file_entities import crate_files
 
     if crate is None:
         return [f"{top}/{CRATE_METADATA}: missing; the archive is not an RO-Crate"]

@@ -344,15 +344,15 @@ def test_save_figure_lays_out_once_and_draws_each_later_format_once(tmp_path):
 
 
 def test_trajectory_frames_leave_arcmax_trajectory_the_function():
-    """Sampling the figures' paths imports :mod:`arcmax.paths`; ``arcmax.trajectory`` stays
+    """Sampling the figures' paths imports :mod:`arcmax.flight_paths`; ``arcmax.trajectory`` stays
     the function, whichever is imported first (it was once a module of the same name, which
     replaced the function on the package when the plots imported it first)."""
     code = (
         "from arcmax.plots import trajectory_frames\n"
         "from arcmax.study import make_point\n"
         "trajectory_frames([make_point('quadratic', 1.0, 1.0, None)], 1.0, [45.0], samples=5)\n"
-        "import arcmax, arcmax.paths\n"
-        "from arcmax.paths import sample_paths\n"
+        "import arcmax, arcmax.flight_paths\n"
+        "from arcmax.flight_paths import sample_paths\n"
         "print(len(arcmax.trajectory('linear', [0.5], n=1.0, samples=3)))\n"
     )
     assert run_fresh_python(code).split() == ["3"]

@@ -1,4 +1,4 @@
-"""The sampled paths of Figs. 2-4 (:mod:`arcmax.paths`): the Runge-Kutta paths agree with
+"""The sampled paths of Figs. 2-4 (:mod:`arcmax.flight_paths`): the Runge-Kutta paths agree with
 the Radau paths they replace, and stiff paths still go to Radau."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import arcmax
 from arcmax.engine import evaluate
 from arcmax.params import make_medium
 
-traj = importlib.import_module("arcmax.paths")
+traj = importlib.import_module("arcmax.flight_paths")
 
 #: The media of the paper's and the survey's trajectory figures (n = 1, v0 = 1) and weak drag.
 MEDIA = [
@@ -116,7 +116,7 @@ def test_linear_paths_hold_their_accuracy_under_weak_drag(n, v0, g) -> None:
     came out 1e20 m high, crashing Fig. 2's layout.  Against the closed form in 60 digits."""
     import mpmath as mp
 
-    from arcmax.paths import trajectory
+    from arcmax.flight_paths import trajectory
 
     frame = trajectory("linear", [math.radians(48.0)], n=n, v0=v0, g=g, samples=50)
     theta = mp.radians(48)

@@ -28,7 +28,7 @@ _LAZY = {
     "UnitsWarning": "arcmax.api",
     "quadratic_drag_strength": "arcmax.projectiles",
     "PROJECTILES": "arcmax.projectiles",
-    "trajectory": "arcmax.paths",
+    "trajectory": "arcmax.flight_paths",
     "MODELS": "arcmax.params",
     "weak_drag": "arcmax.science.weak_drag",
     "approx_theta_max": "arcmax.science.approx",
@@ -36,8 +36,8 @@ _LAZY = {
 
 if TYPE_CHECKING:  # pragma: no cover
     from arcmax.api import SWEEP_COLUMNS, UnitsWarning, optima, optimum, sweep, sweep_arrays
+    from arcmax.flight_paths import trajectory
     from arcmax.params import MODELS
-    from arcmax.paths import trajectory
     from arcmax.projectiles import PROJECTILES, quadratic_drag_strength
     from arcmax.science.approx import approx_theta_max
     from arcmax.science.weak_drag import weak_drag

@@ -174,7 +174,7 @@ def trajectory_frames(
     points: Sequence[GridPoint], g: float, angles_deg: Sequence[float], samples: int = 200
 ) -> tuple[Paths, dict[GridPoint, Paths]]:
     """Sampled paths at ``angles_deg`` in vacuum and in each medium of ``points``."""
-    from arcmax.paths import sample_paths
+    from arcmax.flight_paths import sample_paths
     from arcmax.study import make_point
 
     angles = np.asarray(angles_deg, dtype=float)

@@ -11,7 +11,7 @@ from arcmax.data import columns
 from arcmax.data.compute import compute_shard
 from arcmax.data.datacard import data_card
 from arcmax.data.file_entities import column_description
-from arcmax.data.tables import fit_table, maxima_table
+from arcmax.data.study_tables import fit_table, maxima_table
 from arcmax.study import make_point
 
 DEGREES = [2, 3]
@@ -100,7 +100,7 @@ def test_maxima_and_fit_jobs_read_only_their_columns_with_the_same_tables(tmp_pa
 
     from arcmax.data.compute import write_shard
     from arcmax.data.shards import CHECKED_COLUMNS, iter_shards
-    from arcmax.data.tables import FIT_SWEEP_COLUMNS, MAXIMA_SWEEP_COLUMNS
+    from arcmax.data.study_tables import FIT_SWEEP_COLUMNS, MAXIMA_SWEEP_COLUMNS
     from arcmax.study import points_digest
 
     points = [make_point("power", n, 1.0, p) for n in (0.1, 3.0) for p in (0.5, 2.5)]

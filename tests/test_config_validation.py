@@ -607,7 +607,7 @@ def test_angle_hints_offer_allowed_values() -> None:
 
 
 def test_the_size_line_counts_in_the_singular_too() -> None:
-    from arcmax.study.summary import study_summary
+    from arcmax.study.overview import study_summary
 
     study = _study({"grid": {"model": ["linear"], "n": [1.0], "v0": [1.0]}})
     line = study_summary(study)

@@ -97,7 +97,7 @@ def test_jobs_that_need_no_special_functions_load_no_scipy() -> None:
         "import arcmax\n"
         "from arcmax.study import make_point\n"
         "from arcmax.data.compute import compute_shard\n"
-        "import arcmax.data.tables, arcmax.data.shards, arcmax.data.columns\n"
+        "import arcmax.data.study_tables, arcmax.data.shards, arcmax.data.columns\n"
         "for model in ('vacuum', 'linear', 'quadratic'):\n"
         "    pts = [make_point(model, 0.5, 1.0, None)]\n"
         "    compute_shard(model, '0000', pts, 1.0, [0.5, 20.0, 40.0, 90.0])\n"

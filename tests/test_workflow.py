@@ -397,7 +397,7 @@ def test_a_beta_grid_keeps_its_configured_betas(tmp_path: Path) -> None:
 
 def test_maxima_flag_a_refined_optimum_beaten_by_the_grid() -> None:
     """A refined optimum with less arc length than a swept angle is reported, not hidden."""
-    from arcmax.data.tables import check_maxima
+    from arcmax.data.study_tables import check_maxima
 
     table = pd.DataFrame(
         {

@@ -9,7 +9,7 @@ def main(smk) -> None:
 
     from arcmax.data.columns import field_metadata
     from arcmax.data.shards import iter_shards
-    from arcmax.data.tables import FIT_SWEEP_COLUMNS, fit_table
+    from arcmax.data.study_tables import FIT_SWEEP_COLUMNS, fit_table
     from arcmax.io import write_table
 
     shards = iter_shards(

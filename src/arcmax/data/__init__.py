@@ -6,7 +6,7 @@ One job per module, each importing only those above it:
   column lists; everything that documents a column reads it from here;
 - :mod:`~arcmax.data.shards`: shard files: their metadata, writing, reading and checking;
 - :mod:`~arcmax.data.compute`: computing a shard (the engine and the optimiser);
-- :mod:`~arcmax.data.tables`: the ``maxima`` and ``fits`` tables;
+- :mod:`~arcmax.data.study_tables`: the ``maxima`` and ``fits`` tables;
 - :mod:`~arcmax.data.consistency`: whether a study's files agree with its config;
 - :mod:`~arcmax.data.stale`: removing the files a changed grid no longer makes;
 - :mod:`~arcmax.data.container`: the deterministic ``.tar.gz`` with its manifest;

@@ -11,7 +11,7 @@ One module per job:
 - :mod:`~arcmax.plots.arc_lengths`: Figs. 5-7, arc length against angle, and Fig. 9, the fits;
 - :mod:`~arcmax.plots.reference`: the engine's reference curves theta*(beta) and vacuum values;
 - :mod:`~arcmax.plots.summary`: Figs. 8, 10, 11 and 12, from the maxima table;
-- :mod:`~arcmax.plots.tables`: the maxima table as HTML;
+- :mod:`~arcmax.plots.maxima_page`: the maxima table as HTML;
 - :mod:`~arcmax.plots.jobs`: the figures of each plotting job and :func:`save_all`, what the
   workflow's scripts call.
 
@@ -75,9 +75,9 @@ _LAZY = {
     "figure_theta_max_vs_exponent": "arcmax.plots.summary",
     "map_applicable": "arcmax.plots.summary",
     "map_refusal": "arcmax.plots.summary",
-    "HTML_MAX_ROWS": "arcmax.plots.tables",
-    "column_unit": "arcmax.plots.tables",
-    "maxima_html": "arcmax.plots.tables",
+    "HTML_MAX_ROWS": "arcmax.plots.maxima_page",
+    "column_unit": "arcmax.plots.maxima_page",
+    "maxima_html": "arcmax.plots.maxima_page",
     "figure_trajectories": "arcmax.plots.trajectories",
     "figure_trajectories_side_by_side": "arcmax.plots.trajectories",
     "trajectory_frames": "arcmax.plots.trajectories",
@@ -103,6 +103,11 @@ if TYPE_CHECKING:  # pragma: no cover
         medium_name,
         n_unit,
         point_caption,
+    )
+    from arcmax.plots.maxima_page import (
+        HTML_MAX_ROWS,
+        column_unit,
+        maxima_html,
     )
     from arcmax.plots.reference import (
         THETA_RANGE_VACUUM_DEG,
@@ -134,11 +139,6 @@ if TYPE_CHECKING:  # pragma: no cover
         figure_theta_max_vs_exponent,
         map_applicable,
         map_refusal,
-    )
-    from arcmax.plots.tables import (
-        HTML_MAX_ROWS,
-        column_unit,
-        maxima_html,
     )
     from arcmax.plots.trajectories import (
         figure_trajectories,

@@ -14,7 +14,7 @@ names the key, the value and what is allowed.  One job per module:
 :mod:`~arcmax.study.featured`   the media of the single-point figures
 :mod:`~arcmax.study.paths`      path lengths against the file system's limits
 :mod:`~arcmax.study.validate`   :func:`load_study`: every check, in order
-:mod:`~arcmax.study.summary`    the resolved config and the one-line summary
+:mod:`~arcmax.study.overview`   the resolved config and the one-line summary
 ============================== ==============================================================
 
 ``import arcmax.study`` loads only the standard library (and :mod:`arcmax.models`), so that
@@ -55,8 +55,8 @@ from arcmax.study.grid import (
     shard_count,
     shard_points,
 )
+from arcmax.study.overview import resolved_config, study_summary
 from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
-from arcmax.study.summary import resolved_config, study_summary
 from arcmax.study.validate import load_study
 
 __all__ = [

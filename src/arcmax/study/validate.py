@@ -239,7 +239,7 @@ def _check_resolved(study: Study, given: Any) -> None:
     Run again as a ``--configfile`` (from the archive's ``source/``), it must resolve to the
     same, or the rerun would not be the archived study; the first difference is named.
     """
-    from arcmax.study.summary import resolved_config
+    from arcmax.study.overview import resolved_config
 
     want = resolved_config(study)["resolved"]
     if not isinstance(given, dict) or set(given) != set(want):

@@ -20,7 +20,7 @@ from arcmax.plots import (
     point_caption,
     summary_figures,
 )
-from arcmax.plots.summary import figure_theta_max_vs_beta
+from arcmax.plots.theta_vs_beta import figure_theta_max_vs_beta
 from arcmax.study import make_point
 
 
@@ -128,7 +128,7 @@ def test_fig11_needs_three_betas_at_each_of_three_exponents():
 
 def test_fig11_legend_lists_only_what_is_drawn():
     """A map wholly above the vacuum value has no vacuum contour and no hatching: no legend."""
-    from arcmax.plots.summary import figure_theta_max_map
+    from arcmax.plots.theta_map import figure_theta_max_map
 
     above = _maxima([("power", p, b) for p in (2.0, 3.0, 4.0) for b in (1.0, 3.0, 10.0, 30.0)])
     assert above["theta_max_deg"].min() > 57

@@ -229,7 +229,7 @@ def _synthetic_maxima(n_p: int, n_beta: int, copies: int = 1) -> pd.DataFrame:
 def test_fig8_marks_vacuum_only_where_the_study_has_it_and_shows_every_speed():
     """Without vacuum points there is no star at p = 0, in the plot or in the legend; the
     points of two speeds coincide (theta* depends on beta alone), the second drawn smaller."""
-    from arcmax.plots.summary import figure_theta_max_vs_exponent
+    from arcmax.plots.theta_vs_exponent import figure_theta_max_vs_exponent
 
     with_vacuum = _synthetic_maxima(3, 4, copies=2)
     without = with_vacuum[with_vacuum["model"] != "vacuum"]
@@ -251,7 +251,7 @@ def test_fig11_keeps_the_vacuum_contour_whole_and_names_it_in_the_legend():
     from matplotlib.contour import ContourSet
     from matplotlib.path import Path as MplPath
 
-    from arcmax.plots.summary import figure_theta_max_map
+    from arcmax.plots.theta_map import figure_theta_max_map
 
     ps, logb = np.linspace(0.25, 4.0, 16), np.linspace(-3.0, 3.0, 25)
     pp, ll = np.meshgrid(ps, logb)
@@ -363,7 +363,7 @@ def test_map_columns_interpolate_each_exponent_within_its_own_betas():
     # theta* is interpolated in log10 beta onto one grid, masked outside its own betas.
     import pandas as pd
 
-    from arcmax.plots.summary import MAP_ROWS, _columns_on_one_grid
+    from arcmax.plots.theta_map import MAP_ROWS, _columns_on_one_grid
 
     rows = []
     for p, (lo, hi) in {0.5: (-2.0, 1.0), 2.0: (-1.0, 2.0), 3.0: (-1.5, 2.5)}.items():
@@ -385,7 +385,7 @@ def test_fig10_marks_the_strong_drag_limit_for_p_above_2():
     gives (DOP853 with the variational equation, extrapolated from beta = 1e10-1e14:
     70.4917 and 65.7572 degrees, docs' Findings page); none for p = 1.5 and quadratic drag,
     whose optimum goes to 90 degrees."""
-    from arcmax.plots.summary import figure_theta_max_vs_beta
+    from arcmax.plots.theta_vs_beta import figure_theta_max_vs_beta
 
     rows = [("vacuum", 0.0, 0.0, 56.4658)]
     for model, p, theta in (

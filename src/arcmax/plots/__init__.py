@@ -10,7 +10,10 @@ One module per job:
 - :mod:`~arcmax.plots.trajectories`: Figs. 2-4, trajectories against vacuum;
 - :mod:`~arcmax.plots.arc_lengths`: Figs. 5-7, arc length against angle, and Fig. 9, the fits;
 - :mod:`~arcmax.plots.reference`: the engine's reference curves theta*(beta) and vacuum values;
-- :mod:`~arcmax.plots.summary`: Figs. 8, 10, 11 and 12, from the maxima table;
+- :mod:`~arcmax.plots.maxima_points`: grouping and colouring the maxima table's points;
+- :mod:`~arcmax.plots.theta_vs_exponent`, :mod:`~arcmax.plots.theta_vs_beta`,
+  :mod:`~arcmax.plots.theta_map`, :mod:`~arcmax.plots.arc_vs_range`: Figs. 8, 10, 11 and 12,
+  from the maxima table; :mod:`~arcmax.plots.summary`: the four by stem, and the placeholder;
 - :mod:`~arcmax.plots.maxima_page`: the maxima table as HTML;
 - :mod:`~arcmax.plots.jobs`: the figures of each plotting job and :func:`save_all`, what the
   workflow's scripts call.
@@ -66,15 +69,15 @@ _LAZY = {
     "colours_for": "arcmax.plots.style",
     "model_colour": "arcmax.plots.style",
     "save_figure": "arcmax.plots.style",
-    "RANGE_COLUMNS": "arcmax.plots.summary",
+    "RANGE_COLUMNS": "arcmax.plots.arc_vs_range",
     "SUMMARY_FIGURES": "arcmax.plots.summary",
-    "figure_arc_vs_range": "arcmax.plots.summary",
+    "figure_arc_vs_range": "arcmax.plots.arc_vs_range",
     "figure_placeholder": "arcmax.plots.summary",
-    "figure_theta_max_map": "arcmax.plots.summary",
-    "figure_theta_max_vs_beta": "arcmax.plots.summary",
-    "figure_theta_max_vs_exponent": "arcmax.plots.summary",
-    "map_applicable": "arcmax.plots.summary",
-    "map_refusal": "arcmax.plots.summary",
+    "figure_theta_max_map": "arcmax.plots.theta_map",
+    "figure_theta_max_vs_beta": "arcmax.plots.theta_vs_beta",
+    "figure_theta_max_vs_exponent": "arcmax.plots.theta_vs_exponent",
+    "map_applicable": "arcmax.plots.theta_map",
+    "map_refusal": "arcmax.plots.theta_map",
     "HTML_MAX_ROWS": "arcmax.plots.maxima_page",
     "column_unit": "arcmax.plots.maxima_page",
     "maxima_html": "arcmax.plots.maxima_page",
@@ -91,6 +94,7 @@ if TYPE_CHECKING:  # pragma: no cover
         format_length,
         length_unit,
     )
+    from arcmax.plots.arc_vs_range import RANGE_COLUMNS, figure_arc_vs_range
     from arcmax.plots.jobs import (
         arc_length_figures,
         save_all,
@@ -129,17 +133,10 @@ if TYPE_CHECKING:  # pragma: no cover
         model_colour,
         save_figure,
     )
-    from arcmax.plots.summary import (
-        RANGE_COLUMNS,
-        SUMMARY_FIGURES,
-        figure_arc_vs_range,
-        figure_placeholder,
-        figure_theta_max_map,
-        figure_theta_max_vs_beta,
-        figure_theta_max_vs_exponent,
-        map_applicable,
-        map_refusal,
-    )
+    from arcmax.plots.summary import SUMMARY_FIGURES, figure_placeholder
+    from arcmax.plots.theta_map import figure_theta_max_map, map_applicable, map_refusal
+    from arcmax.plots.theta_vs_beta import figure_theta_max_vs_beta
+    from arcmax.plots.theta_vs_exponent import figure_theta_max_vs_exponent
     from arcmax.plots.trajectories import (
         figure_trajectories,
         figure_trajectories_side_by_side,

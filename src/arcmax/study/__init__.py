@@ -10,7 +10,8 @@ names the key, the value and what is allowed.  One job per module:
 :mod:`~arcmax.study.grid`       grid points, their shards, the study and its paths
 :mod:`~arcmax.study.figure_names` file stems of the figures of a medium
 :mod:`~arcmax.study.config`     YAML, the JSON schema and its messages, the grid merge
-:mod:`~arcmax.study.expand`     a grid's axes expanded, a grid sheet read
+:mod:`~arcmax.study.expand`     a grid's axes checked and expanded
+:mod:`~arcmax.study.sheet`      a grid sheet checked and read
 :mod:`~arcmax.study.featured`   the media of the single-point figures
 :mod:`~arcmax.study.paths`      path lengths against the file system's limits
 :mod:`~arcmax.study.validate`   :func:`load_study`: every check, in order
@@ -41,7 +42,7 @@ from arcmax.study.config import (
     yaml_syntax_error,
 )
 from arcmax.study.errors import ConfigError
-from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS, SHEET_COLUMNS
+from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS
 from arcmax.study.featured import MAX_FEATURED_EXPONENTS
 from arcmax.study.figure_names import arc_length_figure_stem, trajectory_figure_stem
 from arcmax.study.grid import (
@@ -57,6 +58,7 @@ from arcmax.study.grid import (
 )
 from arcmax.study.overview import resolved_config, study_summary
 from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
+from arcmax.study.sheet import SHEET_COLUMNS
 from arcmax.study.validate import load_study
 
 __all__ = [

@@ -1,10 +1,12 @@
-"""The points of a config: a grid's axes expanded, or a grid sheet's rows checked and read."""
+"""The points of a config's grid: its axes (lists or ranges) checked and expanded.
+
+A grid sheet's rows are read by :mod:`arcmax.study.sheet`.
+"""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 from arcmax.models import (
@@ -16,13 +18,9 @@ from arcmax.models import (
     P_RANGE,
 )
 from arcmax.study.canonical import CANONICAL_DIGITS, canonical_float, canonical_number
-from arcmax.study.config import NOT_FINITE_NUMBER, _load_yaml, _show
+from arcmax.study.config import _show
 from arcmax.study.errors import ConfigError
 from arcmax.study.grid import GridPoint
-
-#: Columns of a grid sheet, one row per grid point.
-SHEET_COLUMNS = ("model", "n", "v0", "p")
-
 
 #: Most grid points a study may hold: ten times the largest study the pipeline is sized for
 #: (10^5 points), and it stops a typo in a range's ``num`` before any point is built.
@@ -101,6 +99,51 @@ def _grid_points(
         shown = "is missing" if "model" not in grid else "= []"
         raise ConfigError(f"grid.model {shown}: the grid is empty; give at least one model")
     axes = {key: _axis(grid, key) for key in GRID_AXES}
+    strength = _check_axes(grid, models, axes)
+    v0s = axes["v0"]
+    assert v0s is not None
+    strengths = axes[strength] or ()
+    count = sum(
+        len(v0s)
+        if m not in MODELS_WITH_DRAG
+        else len(strengths) * len(v0s) * (len(axes["p"] or ()) if m in FREE_EXPONENT_MODELS else 1)
+        for m in models
+    )
+    if count > MAX_GRID_POINTS:
+        raise ConfigError(
+            f"grid: {count} points; at most {MAX_GRID_POINTS} are allowed (fewer values, or "
+            "several studies)"
+        )
+    points: list[GridPoint] = []
+    betas: list[float] = []  # parallel to points, for a beta grid
+    # Axis values are canonical already, so points are built directly (make_point would
+    # canonicalise each value again, a third of the time at 10^5 points).
+    for model in models:
+        if model not in MODELS_WITH_DRAG:  # vacuum: n = 0, its own p
+            p = canonical_float(MODEL_EXPONENTS[model] or 0.0)
+            points += [GridPoint(model=model, n=0.0, v0=v0, p=p) for v0 in v0s]
+            if strength == "beta":
+                betas += [0.0] * len(v0s)  # vacuum: no drag
+            continue
+        fixed = MODEL_EXPONENTS[model]
+        ps = axes["p"] if fixed is None else (canonical_float(fixed),)
+        assert ps is not None
+        for p in ps:
+            if strength == "n":
+                points += [
+                    GridPoint(model=model, n=n, v0=v0, p=p) for n in strengths for v0 in v0s
+                ]
+                continue
+            for v0 in v0s:
+                points += _beta_points(model, p, v0, strengths, g)
+                betas += strengths
+    return points, betas, {k: v for k, v in axes.items() if v is not None}
+
+
+def _check_axes(
+    grid: Mapping[str, Any], models: list[str], axes: Mapping[str, tuple[float, ...] | None]
+) -> str:
+    """Check that the axes fit the models; returns the axis of the drag strength (n or beta)."""
     drag = [m for m in models if m in MODELS_WITH_DRAG]
     if axes["v0"] is None:
         raise ConfigError("grid.v0 is missing: give at least one launch speed v0 > 0")
@@ -147,71 +190,39 @@ def _grid_points(
                 f"{params.BETA_MAX:g}, the largest drag number for which the accuracy is "
                 "promised (arcmax.params.BETA_MAX)"
             )
-    v0s = axes["v0"]
-    strengths = axes[strength] or ()
-    count = sum(
-        len(v0s)
-        if m not in MODELS_WITH_DRAG
-        else len(strengths) * len(v0s) * (len(axes["p"] or ()) if m in FREE_EXPONENT_MODELS else 1)
-        for m in models
-    )
-    if count > MAX_GRID_POINTS:
-        raise ConfigError(
-            f"grid: {count} points; at most {MAX_GRID_POINTS} are allowed (fewer values, or "
-            "several studies)"
-        )
-    points: list[GridPoint] = []
-    betas: list[float] = []  # parallel to points, for a beta grid
-    # Axis values are canonical already, so points are built directly (make_point would
-    # canonicalise each value again, a third of the time at 10^5 points).
-    for model in models:
-        if model not in MODELS_WITH_DRAG:  # vacuum: n = 0, its own p
-            p = canonical_float(MODEL_EXPONENTS[model] or 0.0)
-            points += [GridPoint(model=model, n=0.0, v0=v0, p=p) for v0 in v0s]
-            if strength == "beta":
-                betas += [0.0] * len(v0s)  # vacuum: no drag
-            continue
-        fixed = MODEL_EXPONENTS[model]
-        ps = axes["p"] if fixed is None else (canonical_float(fixed),)
-        assert ps is not None
-        for p in ps:
-            if strength == "n":
-                points += [
-                    GridPoint(model=model, n=n, v0=v0, p=p) for n in strengths for v0 in v0s
-                ]
-                continue
-            for v0 in v0s:
-                try:
-                    scale = g / v0**p  # n = beta g / v0^p
-                except (OverflowError, ZeroDivisionError):
-                    scale = math.inf
-                ns = [beta * scale for beta in strengths]
-                for beta, n in zip(strengths, ns, strict=True):
-                    if not math.isfinite(n) or (beta > 0.0 and n == 0.0):
-                        raise ConfigError(
-                            f"grid.beta = {beta!r} with v0 = {v0!r}, p = {p!r}, g = {g!r}: the "
-                            f"drag strength n = beta g / v0^p = {n!r} is not a finite positive "
-                            "number; use values of v0 and g nearer 1"
-                        )
-                digits = CANONICAL_DIGITS
-                new = [
-                    GridPoint(model=model, n=float(f"{n:.{digits}g}") + 0.0, v0=v0, p=p)
-                    for n in ns
-                ]
-                # Points of one (model, p, v0) differ in n only: distinct n, distinct points.
-                if len({pt.n for pt in new}) != len(new):
-                    seen: dict[float, float] = {}
-                    for point, beta in zip(new, strengths, strict=True):
-                        if point.n in seen:
-                            raise ConfigError(
-                                f"grid.beta: values {seen[point.n]!r} and {beta!r} give the "
-                                f"same point {point.partition} at {digits} significant "
-                                "digits; give distinct values"
-                            )
-                        seen[point.n] = beta
-                points += new
-                betas += strengths
-    return points, betas, {k: v for k, v in axes.items() if v is not None}
+    return strength
+
+
+def _beta_points(
+    model: str, p: float, v0: float, betas: tuple[float, ...], g: float
+) -> list[GridPoint]:
+    """The points of one (model, p, v0) of a beta grid: n = beta g / v0^p, each distinct."""
+    try:
+        scale = g / v0**p  # n = beta g / v0^p
+    except (OverflowError, ZeroDivisionError):
+        scale = math.inf
+    ns = [beta * scale for beta in betas]
+    for beta, n in zip(betas, ns, strict=True):
+        if not math.isfinite(n) or (beta > 0.0 and n == 0.0):
+            raise ConfigError(
+                f"grid.beta = {beta!r} with v0 = {v0!r}, p = {p!r}, g = {g!r}: the "
+                f"drag strength n = beta g / v0^p = {n!r} is not a finite positive "
+                "number; use values of v0 and g nearer 1"
+            )
+    digits = CANONICAL_DIGITS
+    new = [GridPoint(model=model, n=float(f"{n:.{digits}g}") + 0.0, v0=v0, p=p) for n in ns]
+    # Points of one (model, p, v0) differ in n only: distinct n, distinct points.
+    if len({pt.n for pt in new}) != len(new):
+        seen: dict[float, float] = {}
+        for point, beta in zip(new, betas, strict=True):
+            if point.n in seen:
+                raise ConfigError(
+                    f"grid.beta: values {seen[point.n]!r} and {beta!r} give the "
+                    f"same point {point.partition} at {digits} significant "
+                    "digits; give distinct values"
+                )
+            seen[point.n] = beta
+    return new
 
 
 def _sorted_points(
@@ -237,178 +248,3 @@ def _sorted_points(
         )
     ).tolist()
     return [points[i] for i in order], ([betas[i] for i in order] if betas else betas)
-
-
-def _sheet_bounds(sheet_schema: str | Path | None) -> dict[str, Mapping[str, Any]]:
-    """The per-column rules of the grid-sheet schema (its ``properties``)."""
-    if sheet_schema is None:
-        return {}
-    return dict(_load_yaml(sheet_schema).get("properties", {}))
-
-
-def _check_row_widths(path: Path, where: str) -> None:
-    """Refuse a header that names a column twice, and a row with more cells than it has.
-
-    pandas would rename a second ``n`` to ``n.1``, and take the extra leading cells of a long
-    row as its index and read the rest shifted, so that the error named a column the file
-    does not have (``n.1``) or the wrong one (``model = '1'``).
-    """
-    width = None
-    row = 0
-    with open(path, encoding="utf-8", errors="replace", newline="") as lines:
-        for line in lines:  # (undecodable bytes: the table reader refuses the file)
-            text = line.rstrip("\r\n")
-            if not text.strip() or text.lstrip().startswith("#"):
-                continue
-            cells = text.split("\t")
-            if width is None:
-                width = len(cells)
-                names = [name.strip() for name in cells]
-                twice = [name for i, name in enumerate(names) if name in names[:i]]
-                if twice:
-                    raise ConfigError(
-                        f"{where}: the header names column {twice[0]!r} twice; the columns "
-                        f"must be {', '.join(SHEET_COLUMNS)}, each once"
-                    )
-                continue
-            row += 1
-            if len(cells) > width:
-                raise ConfigError(
-                    f"{where} row {row}: {len(cells)} tab-separated cells, but the header has "
-                    f"{width} columns ({', '.join(SHEET_COLUMNS)})"
-                )
-
-
-def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
-    """Points of a grid sheet (TSV, one row per point, columns model, n, v0, p), in row order.
-
-    The rows are checked column by column against ``workflow/schemas/grid_sheet.schema.yaml``
-    (enum, minimum, exclusiveMinimum), vectorised, so that a sheet of 10^5 rows is checked in
-    well under a second.
-    """
-    import numpy as np
-    import pandas as pd
-
-    where = f"grid_sheet {str(path)!r}"
-    if path.is_dir():
-        raise ConfigError(f"grid_sheet = {str(path)!r}: a folder, not a file")
-    if not path.is_file():
-        raise ConfigError(f"grid_sheet = {str(path)!r}: no such file")
-    _check_row_widths(path, where)
-    try:
-        frame = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False, comment="#")
-    except pd.errors.EmptyDataError:
-        raise ConfigError(
-            f"{where}: the file is empty; give a header line ({', '.join(SHEET_COLUMNS)}, "
-            "tab-separated) and one row per grid point"
-        ) from None
-    except (pd.errors.ParserError, UnicodeDecodeError) as err:
-        raise ConfigError(f"{where}: not a tab-separated table ({err})") from None
-    frame.columns = [c.strip() for c in frame.columns]
-    missing = [c for c in SHEET_COLUMNS if c not in frame.columns]
-    if missing:
-        raise ConfigError(
-            f"{where}: missing column {missing[0]!r}; the columns must be "
-            f"{', '.join(SHEET_COLUMNS)} (found {', '.join(frame.columns) or 'none'})"
-        )
-    extra = [c for c in frame.columns if c not in SHEET_COLUMNS]
-    if extra:
-        raise ConfigError(
-            f"{where}: unknown column {extra[0]!r}; the columns must be {', '.join(SHEET_COLUMNS)}"
-        )
-    if frame.empty:
-        raise ConfigError(f"{where}: the grid is empty; give at least one row")
-    rules = _sheet_bounds(sheet_schema)
-    models = frame["model"].str.strip().to_numpy()
-    allowed = rules.get("model", {}).get("enum", list(MODELS))
-    bad = ~np.isin(models, allowed)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise ConfigError(
-            f"{where} row {i + 1}: model = {models[i]!r}: must be one of {', '.join(allowed)}"
-        )
-    columns: dict[str, Any] = {}
-    for col in ("n", "v0", "p"):
-        text = frame[col].str.strip()
-        given = (text != "").to_numpy()
-        numbers = pd.to_numeric(text.where(text != "", "nan"), errors="coerce").to_numpy(float)
-        for i in np.flatnonzero(given & np.isnan(numbers)):
-            message = (
-                "must be a finite number"
-                if NOT_FINITE_NUMBER.fullmatch(text.iloc[i])
-                else "must be a number (digits, with an optional dot and exponent)"
-            )
-            raise ConfigError(f"{where} row {i + 1}: {col} = {text.iloc[i]!r}: {message}")
-        bad = given & ~np.isfinite(numbers)
-        if bad.any():
-            i = int(np.flatnonzero(bad)[0])
-            raise ConfigError(
-                f"{where} row {i + 1}: {col} = {text.iloc[i]!r}: must be a finite number"
-            )
-        rule = rules.get(col, {})
-        for kind, test, words in (
-            ("minimum", lambda x, b: x >= b, "must be >= {b!r}"),
-            ("exclusiveMinimum", lambda x, b: x > b, "must be > {b!r}"),
-        ):
-            if kind in rule:
-                bad = given & ~test(numbers, rule[kind])
-                if bad.any():
-                    i = int(np.flatnonzero(bad)[0])
-                    raise ConfigError(
-                        f"{where} row {i + 1}: {col} = {float(numbers[i])!r}: "
-                        + words.format(b=rule[kind])
-                    )
-        columns[col] = (given, numbers)
-    for col in [c for c in rules.get("required", ["model", "v0"]) if c in columns]:
-        given, _ = columns[col]
-        if not given.all():
-            i = int(np.flatnonzero(~given)[0])
-            raise ConfigError(f"{where} row {i + 1}: {col} is missing: it is required")
-    # Python lists: indexing numpy arrays element by element costs 10x more at 10^5 rows.
-    n_given, n_values = (a.tolist() for a in columns["n"])
-    p_given, p_values = (a.tolist() for a in columns["p"])
-    v0_values = columns["v0"][1].tolist()
-    models = models.tolist()
-    values = {v for col in (n_values, p_values, v0_values) for v in col if v == v}  # not NaN
-    canon = {v: canonical_float(v) for v in values}
-    canon_fixed = {m: canonical_float(e) for m, e in MODEL_EXPONENTS.items() if e is not None}
-    points: list[GridPoint] = []
-    seen: dict[GridPoint, int] = {}
-    for i in range(len(models)):
-        model, row = str(models[i]), i + 1
-        fixed = MODEL_EXPONENTS[model]
-        drag = model in MODELS_WITH_DRAG
-        named = fixed is not None and drag  # linear, quadratic
-        if p_given[i] and named and p_values[i] != fixed:
-            raise ConfigError(
-                f"{where} row {row}: p = {float(p_values[i])!r}: model {model!r} has p = "
-                f"{fixed!r}; leave p empty or use model {FREE_MODEL!r}"
-            )
-        if not drag:  # vacuum: neither n nor p may be set
-            for name, given, value in (("n", n_given, n_values), ("p", p_given, p_values)):
-                if given[i] and value[i] != 0:
-                    raise ConfigError(
-                        f"{where} row {row}: {name} = {float(value[i])!r}: model {model!r} has "
-                        f"no drag; leave {name} empty or 0"
-                    )
-        if fixed is None and not p_given[i]:
-            raise ConfigError(
-                f"{where} row {row}: p is missing: model {model!r} needs p, "
-                f"{P_RANGE[0]:g} <= p <= {P_RANGE[1]:g}"
-            )
-        if drag and not n_given[i]:
-            raise ConfigError(f"{where} row {row}: n is missing: model {model!r} needs n >= 0")
-        point = GridPoint(  # as make_point builds it, from values canonicalised once each
-            model=model,
-            n=canon[n_values[i]] if n_given[i] and drag else 0.0,
-            v0=canon[v0_values[i]],
-            p=canon[p_values[i]] if fixed is None else canon_fixed[model],
-        )
-        if point in seen:
-            raise ConfigError(
-                f"{where} row {row} duplicates row {seen[point]} ({point.partition}); "
-                "each grid point may appear once"
-            )
-        seen[point] = row
-        points.append(point)
-    return points

@@ -80,7 +80,7 @@ def test_strong_drag_figure_draws_each_regime_with_its_law(monkeypatch):
     # the fit with the theory's exponent).
     import matplotlib.pyplot as plt
 
-    from arcmax.science import findings
+    from arcmax.science import findings_strong as findings
 
     saved = []
     monkeypatch.setattr(findings, "_save_png", lambda fig, path: saved.append(fig))
@@ -153,7 +153,7 @@ def test_least_squares_matches_scipy_curve_fit(p):
     # errors, and the same covariance.
     from scipy.optimize import curve_fit
 
-    from arcmax.science import findings
+    from arcmax.science import findings_strong as findings
 
     if p < 2:
         d = asy.law_data(p, findings._BETAS_FAST if p < 1 else findings._BETAS_MID)
@@ -188,7 +188,7 @@ def test_limit_below_vertical_against_an_independent_reference(p, bracket):
     (Aitken).  The fit with gamma free had put p = 3 at 70.450 +- 0.040, 0.042 below it."""
     from references.variational_reference import aitken, theta_max_deg
 
-    from arcmax.science import findings
+    from arcmax.science import findings_strong as findings
 
     d = asy.law_data(p, findings._BETAS_SLOW)
     law = asy.strong_drag_law(p, d["beta"], d["theta_deg"])

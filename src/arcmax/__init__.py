@@ -25,7 +25,7 @@ _LAZY = {
     "optimum": "arcmax.api",
     "optima": "arcmax.api",
     "SWEEP_COLUMNS": "arcmax.api",
-    "UnitsWarning": "arcmax.api",
+    "UnitsWarning": "arcmax.api_input",
     "quadratic_drag_strength": "arcmax.projectiles",
     "PROJECTILES": "arcmax.projectiles",
     "trajectory": "arcmax.flight_paths",
@@ -35,7 +35,8 @@ _LAZY = {
 }
 
 if TYPE_CHECKING:  # pragma: no cover
-    from arcmax.api import SWEEP_COLUMNS, UnitsWarning, optima, optimum, sweep, sweep_arrays
+    from arcmax.api import SWEEP_COLUMNS, optima, optimum, sweep, sweep_arrays
+    from arcmax.api_input import UnitsWarning
     from arcmax.flight_paths import trajectory
     from arcmax.params import MODELS
     from arcmax.projectiles import PROJECTILES, quadratic_drag_strength

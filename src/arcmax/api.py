@@ -2,20 +2,17 @@
 
 from __future__ import annotations
 
-import warnings
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from arcmax.api_input import _angles, _gravity, _points, _sweep_bracket
 from arcmax.core.flight import Flight
 from arcmax.core.optimize import maximise
 from arcmax.engine import dimensionless_flights, evaluate
 from arcmax.params import (
-    THETA_MIN_RAD,
     LaunchProblem,
-    check_angles,
-    check_array_input,
     make_medium,
 )
 
@@ -40,31 +37,6 @@ SWEEP_COLUMNS = (
 _PAIRS_PER_CALL = 1 << 16
 #: Objectives of :func:`optimum` and :func:`optima`.
 OBJECTIVES = ("arc_length", "range")
-
-
-class UnitsWarning(UserWarning):
-    """A launch speed was given without ``g``, so the result is for ``g = 1``.
-
-    Every function takes SI numbers or the dimensionless ones of the paper (``v0 = g = 1``
-    setting the scale, ``n`` then the drag number ``beta``), and cannot tell which a caller
-    means: a launch speed in m/s with ``g`` left at 1 is most likely a forgotten ``g``.  Give
-    ``g=9.81`` (m/s^2) for SI numbers, or ``g=1`` to say that the dimensionless problem is
-    meant; either silences it.
-    """
-
-
-def _gravity(g: ArrayLike | None, v0_given: bool, function: str) -> ArrayLike:
-    """``g``, or 1 when it is left out: with a :class:`UnitsWarning` if ``v0`` was given."""
-    if g is not None:
-        return g
-    if v0_given:
-        warnings.warn(
-            f"arcmax.{function}: g is not given, so g = 1 (dimensionless units: v0 = g = 1 "
-            "set the scale); for SI numbers pass g=9.81 (m/s^2), or g=1 to say so",
-            UnitsWarning,
-            stacklevel=3,
-        )
-    return 1.0
 
 
 def sweep(
@@ -165,101 +137,6 @@ def sweep_arrays(
     return {name: out[name] for name in SWEEP_COLUMNS}
 
 
-def _angles(
-    theta_rad: ArrayLike | None, theta_deg: ArrayLike | None
-) -> tuple[np.ndarray, np.ndarray]:
-    """Checked angles in radians and degrees from exactly one of the two arguments.
-
-    Angles given in degrees are returned in degrees as given (as floats), so that 30 stays 30
-    and not ``degrees(radians(30)) = 29.999999999999996``.
-    """
-    if (theta_rad is None) == (theta_deg is None):
-        raise ValueError(
-            "give the launch angles as exactly one of theta_rad (radians) and theta_deg "
-            f"(degrees); got {'both' if theta_rad is not None else 'neither'}"
-        )
-    if theta_rad is not None:
-        theta = check_angles(theta_rad)
-        return theta, np.degrees(theta)
-    degrees = check_angles(theta_deg, "theta_deg", unit="deg")
-    return np.maximum(np.minimum(np.radians(degrees), np.pi / 2), THETA_MIN_RAD), degrees
-
-
-def _points(
-    model: str, n: ArrayLike, v0: ArrayLike, g: ArrayLike, p: ArrayLike | None
-) -> list[LaunchProblem]:
-    """One validated :class:`LaunchProblem` per point of the broadcast ``n``, ``v0``, ``g``, ``p``.
-
-    A scalar (or omitted) ``p`` is checked once, with the model, before the points; an array
-    ``p`` is broadcast with the others and checked per point.
-    """
-    per_point = p is not None and np.ndim(p) > 0
-    arrays = []
-    names = ("n", "v0", "g", "p") if per_point else ("n", "v0", "g")
-    listed = f"{', '.join(names[:-1])} and {names[-1]}"
-    given = dict(zip(names, (n, v0, g, p), strict=False))
-    _check_series_aligned(given)
-    for name, value in given.items():
-        if isinstance(value, str | bytes):
-            raise ValueError(
-                f"{name} must be a finite real number or an array of them, got {value!r}"
-            )
-        check_array_input(name, value)
-        arrays.append(np.asarray(value, dtype=object))
-    try:
-        columns = np.broadcast_arrays(*arrays)
-    except ValueError:
-        shapes = ", ".join(f"{k}: {np.shape(a)}" for k, a in zip(names, arrays, strict=True))
-        raise ValueError(f"{listed} must broadcast to one shape; got {shapes}") from None
-    if columns[0].ndim > 1:
-        raise ValueError(f"{listed} must be scalars or 1-D; got shape {columns[0].shape}")
-    columns = [np.atleast_1d(x).tolist() for x in columns]
-    if not columns[0]:
-        raise ValueError(f"optima needs at least one point; {listed} are empty")
-    if not per_point:
-        make_medium(model, p=p)  # the model and p, once for all points
-        columns.append([p] * len(columns[0]))
-    media = []
-    for i, (ni, vi, gi, pi) in enumerate(zip(*columns, strict=True)):
-        try:
-            media.append(make_medium(model, n=ni, v0=vi, g=gi, p=pi))
-        except ValueError as err:
-            values = f"n={ni!r}, v0={vi!r}, g={gi!r}" + (f", p={pi!r}" if per_point else "")
-            raise ValueError(f"point {i} ({values}): {err}") from None
-    return media
-
-
-def _check_series_aligned(given: dict[str, object]) -> None:
-    """Refuse pandas Series with different indexes: the points are paired by position.
-
-    Pairing ``n`` of index ``[5, 7]`` with ``v0`` of index ``[7, 5]`` by position would pair
-    values of different labels; arcmax does not align them (that is the caller's choice of
-    join), so they must carry the same index, in the same order.
-    """
-    series = {
-        name: value
-        for name, value in given.items()
-        if type(value).__module__.startswith("pandas") and hasattr(value, "index")
-    }
-    if len(series) < 2:
-        return
-    (first, head), *rest = series.items()
-    for name, value in rest:
-        if not head.index.equals(value.index):
-            raise ValueError(
-                f"{first} and {name} are pandas Series with different indexes "
-                f"({_labels(head.index)} and {_labels(value.index)}); points are "
-                f"paired by position, so align them first ({name}.reindex({first}.index)) "
-                "or pass plain arrays (.to_numpy())"
-            )
-
-
-def _labels(index: object) -> str:
-    """The first labels of a pandas index, for a message."""
-    labels = list(index[:4])  # type: ignore[index]
-    return f"[{', '.join(map(repr, labels[:3]))}{', ...' if len(labels) > 3 else ''}]"
-
-
 def optima(
     model: str,
     *,
@@ -274,9 +151,8 @@ def optima(
     """The launch angle that maximises an objective for many points at once.
 
     The batched form of :func:`optimum` for points ``(n[i], v0[i], g[i], p[i])`` of one drag
-    model: the bracketing, the root search and the near-vertical branch run on arrays over
-    all points (:mod:`arcmax.core.optimize`), with the same method and accuracy, and every
-    engine call carries the points' own drag numbers and exponents.
+    model, each with its own drag number and exponent: the bracketing, the root search and
+    the near-vertical branch run on arrays over all points (:mod:`arcmax.core.optimize`).
 
     Parameters
     ----------
@@ -292,13 +168,11 @@ def optima(
         Gravity, m/s^2: 9.81 for SI numbers.  Left out it is 1 (the dimensionless units of
         the paper), with a :class:`UnitsWarning`, as for :func:`sweep`.
     p : float or array_like, optional
-        Drag exponent for ``model="power"``: one for all points, or one per point (broadcast
-        with ``n``, ``v0`` and ``g``; each checked with its point).  The results of a point do
-        not depend on the other points' exponents beyond the last bits of the engine's
-        values (which may move a root by ~1e-12 degrees; see
-        :func:`arcmax.engine.dimensionless_flights`).
+        Drag exponent for ``model="power"``, one for all points or one per point (broadcast
+        and checked with its point); other points' exponents move a point's root by at most
+        ~1e-12 degrees, the engine's last bits (:func:`arcmax.engine.dimensionless_flights`).
     objective : {"arc_length", "range"}, default "arc_length"
-        What to maximise: the arc length or the range (horizontal distance at landing).
+        What to maximise (the range: horizontal distance at landing).
     theta_rad : array_like, optional
         Angles (1-D, radians, ``0 < theta <= pi/2``) of a sweep already computed for every
         point, to bracket the maximum with instead of the built-in 0.5-degree grid.
@@ -309,22 +183,17 @@ def optima(
     Returns
     -------
     dict of numpy.ndarray
-        One entry per point under the keys of :func:`optimum`: ``model``, ``objective``
-        (strings), ``n``, ``v0``, ``g``, ``p``, ``beta``, ``theta_max_deg``,
-        ``theta_max_rad`` and ``theta_max_uncertainty_deg`` (the maximiser of the objective
-        and how far the true maximum may lie), and the flight at that angle:
-        ``arc_length_max`` (m; the arc length at ``theta_max``, which is the maximal arc length
-        only for ``objective="arc_length"``), ``flight_time`` (s), ``range`` (m; the maximal
-        range for ``objective="range"``), ``max_height`` (m), ``impact_speed`` (m/s) and
-        ``impact_angle_deg``.
+        One entry per point under the keys of :func:`optimum` (``model``, ``objective``,
+        ``n``, ``v0``, ``g``, ``p``, ``beta``, ``theta_max_deg``, ``theta_max_rad``,
+        ``theta_max_uncertainty_deg``, and the flight at that angle: ``arc_length_max``,
+        ``flight_time``, ``range``, ``max_height``, ``impact_speed``, ``impact_angle_deg``).
 
     Notes
     -----
     Accuracy as for :func:`optimum`, whether or not a sweep is given: the sweep only brackets
     the maximum (a point whose bracket does not hold it is bracketed again on the built-in
-    grid).  The range is odd about the vertical and vanishes there, so its maximum is always
-    interior; under strong drag it moves towards 0 (about 0.6 degrees for linear drag at
-    ``beta = 1000``).
+    grid).  The range's maximum is always interior; under strong drag it moves towards 0
+    (about 0.6 degrees for linear drag at ``beta = 1000``).
 
     Raises
     ------
@@ -336,19 +205,29 @@ def optima(
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}; got {objective!r}")
     g = _gravity(g, True, "optima")
     media = _points(model, n, v0, g, p)
-    size = len(media)
-    first = media[0]
     beta = np.array([m.beta for m in media])
     exponent = np.array([m.p for m in media])
     length = np.array([m.length_scale for m in media])
-    sweep_theta, sweep_values = _sweep_bracket(theta_rad, values, size, length)
+    sweep_theta, sweep_values = _sweep_bracket(theta_rad, values, len(media), length)
 
     def evaluate_objective(index: np.ndarray, theta: np.ndarray) -> np.ndarray:
-        return getattr(_flights(first.model, exponent[index], beta[index], theta), objective)
+        return getattr(_flights(media[0].model, exponent[index], beta[index], theta), objective)
 
     theta, uncertainty = maximise(
-        evaluate_objective, size, objective, theta=sweep_theta, values=sweep_values
+        evaluate_objective, len(media), objective, theta=sweep_theta, values=sweep_values
     )
+    return _optima_table(media, objective, theta, uncertainty)
+
+
+def _optima_table(
+    media: list[LaunchProblem], objective: str, theta: np.ndarray, uncertainty: np.ndarray
+) -> dict[str, np.ndarray]:
+    """The result of :func:`optima`: the points, their optima and the flight there, in SI."""
+    first = media[0]
+    size = len(media)
+    beta = np.array([m.beta for m in media])
+    exponent = np.array([m.p for m in media])
+    length = np.array([m.length_scale for m in media])
     at = _flights(first.model, exponent, beta, theta)
     time = np.array([m.time_scale for m in media])
     speed = np.array([m.v0 for m in media])
@@ -382,31 +261,6 @@ def _flights(model: str, p: np.ndarray, beta: np.ndarray, theta: np.ndarray) -> 
         part = slice(start, start + _PAIRS_PER_CALL)
         out.put(part, dimensionless_flights(model, p[part], beta[part], theta[part]))
     return out
-
-
-def _sweep_bracket(
-    theta_rad: ArrayLike | None, values: ArrayLike | None, size: int, length: np.ndarray
-) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """Checked sweep angles and the objective on them in units ``v0^2/g``, or ``None``."""
-    if theta_rad is None and values is None:
-        return None, None
-    if theta_rad is None or values is None:
-        raise ValueError(
-            "theta_rad and values go together: give both (a sweep to bracket with) or neither"
-        )
-    theta = check_angles(theta_rad)
-    check_array_input("values", values)
-    try:
-        table = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError("values must be real numbers, shape (points, angles)") from None
-    if table.shape != (size, theta.size):
-        raise ValueError(
-            f"values must have shape (points, angles) = ({size}, {theta.size}); got {table.shape}"
-        )
-    if not np.isfinite(table).all():
-        raise ValueError("values must be finite")
-    return theta, table / length[:, None]
 
 
 def optimum(

@@ -92,10 +92,10 @@ example:
 
 def _number(text: str) -> float:
     """One number of the command line: digits with an optional dot and exponent (``1e-3``,
-    ``.5``, ``-2``: :data:`arcmax.study.config.DECIMAL_NUMBER`), or inf/nan for the value
+    ``.5``, ``-2``: :data:`arcmax.study.yaml_read.DECIMAL_NUMBER`), or inf/nan for the value
     checks to refuse by name; ValueError otherwise.  Python's ``float`` also takes ``1_0``
     (10) and other scripts' digits; the grid sheet refuses them."""
-    from arcmax.study.config import DECIMAL_NUMBER, NOT_FINITE_NUMBER
+    from arcmax.study.yaml_read import DECIMAL_NUMBER, NOT_FINITE_NUMBER
 
     plain = text.strip()
     if not (DECIMAL_NUMBER.fullmatch(plain) or NOT_FINITE_NUMBER.fullmatch(plain)):

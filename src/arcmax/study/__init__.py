@@ -9,7 +9,8 @@ names the key, the value and what is allowed.  One job per module:
 :mod:`~arcmax.study.angles`     the swept angle grid, closed on its stop
 :mod:`~arcmax.study.grid`       grid points, their shards, the study and its paths
 :mod:`~arcmax.study.figure_names` file stems of the figures of a medium
-:mod:`~arcmax.study.config`     YAML, the JSON schema and its messages, the grid merge
+:mod:`~arcmax.study.yaml_read`  YAML read strictly, with file and line of an error
+:mod:`~arcmax.study.config`     the JSON schema and its messages, the grid merge
 :mod:`~arcmax.study.expand`     a grid's axes checked and expanded
 :mod:`~arcmax.study.sheet`      a grid sheet checked and read
 :mod:`~arcmax.study.featured`   the media of the single-point figures
@@ -39,7 +40,6 @@ from arcmax.study.config import (
     replace_grid,
     require_own_name,
     take_overwrite,
-    yaml_syntax_error,
 )
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS
@@ -60,6 +60,7 @@ from arcmax.study.overview import resolved_config, study_summary
 from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
 from arcmax.study.sheet import SHEET_COLUMNS
 from arcmax.study.validate import load_study
+from arcmax.study.yaml_read import yaml_syntax_error
 
 __all__ = [
     "CANONICAL_DIGITS",

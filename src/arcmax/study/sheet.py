@@ -9,9 +9,9 @@ from typing import Any
 
 from arcmax.models import FREE_MODEL, MODEL_EXPONENTS, MODELS, MODELS_WITH_DRAG, P_RANGE
 from arcmax.study.canonical import canonical_float
-from arcmax.study.config import NOT_FINITE_NUMBER, _load_yaml
 from arcmax.study.errors import ConfigError
 from arcmax.study.grid import GridPoint
+from arcmax.study.yaml_read import NOT_FINITE_NUMBER, _load_yaml
 
 #: Columns of a grid sheet, one row per grid point.
 SHEET_COLUMNS = ("model", "n", "v0", "p")

@@ -16,7 +16,7 @@ from typing import Any
 
 from arcmax.models import MODELS, MODELS_WITH_DRAG
 from arcmax.study.angles import angle_grid_deg, check_smallest_angle
-from arcmax.study.config import _check_finite, _coerce_numbers, _load_yaml, _schema_validate, _show
+from arcmax.study.config import _check_finite, _coerce_numbers, _schema_validate, _show
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import _grid_points, _sorted_points
 from arcmax.study.featured import _featured
@@ -29,6 +29,7 @@ from arcmax.study.grid import (
 )
 from arcmax.study.paths import check_path_lengths
 from arcmax.study.sheet import _read_sheet
+from arcmax.study.yaml_read import _load_yaml
 
 
 def _check_media(points: Sequence[GridPoint], g: float, source: str) -> None:

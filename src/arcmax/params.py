@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from arcmax.models import FREE_MODEL, MODEL_EXPONENTS, MODEL_TABLE, MODELS, P_RANGE
+from arcmax.params_numbers import _NOT_REAL, _real, check_array_input, shown_number
 
 __all__ = [
     "BETA_MAX",
@@ -102,94 +103,6 @@ def _drag_number(n: float, v0: float, g: float, p: float) -> float:
     return math.inf if log10 > 300 else math.exp(log10 * math.log(10.0))
 
 
-#: Types that numpy or float() would turn into a number, but that are not real numbers.
-_NOT_REAL = (
-    bool,
-    np.bool_,
-    str,
-    bytes,
-    complex,
-    np.complexfloating,
-    np.timedelta64,
-    np.datetime64,
-)
-
-
-#: Fewest bytes of a floating-point input: float16 keeps 3 significant digits (45.1 reads
-#: 45.09375), too few for any parameter or angle; float32 (7 digits) and wider are taken.
-MIN_FLOAT_BYTES = 4
-
-
-def check_array_input(name: str, value: object) -> None:
-    """Refuse inputs whose values would be silently changed: masks and short floats.
-
-    A numpy masked array with masked entries is refused (its masked values would be
-    computed as if unmasked; a masked array with nothing masked is taken as its data), and so
-    is a floating dtype narrower than float32 (``numpy.float16`` scalars and arrays, and
-    sequences of them), whose rounding the caller cannot see once converted to float64.
-
-    Raises
-    ------
-    ValueError
-        Naming the argument, what is wrong and what to pass instead.
-    """
-    if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
-        raise ValueError(
-            f"{name} is a masked array with {int(np.ma.count_masked(value))} masked "
-            f"value(s); masks are not honoured, so pass {name}.compressed() (the unmasked "
-            "values only) or an array without a mask"
-        )
-    if value is np.ma.masked:
-        raise ValueError(f"{name} is numpy.ma.masked: give a number")
-    dtype = getattr(value, "dtype", None)
-    if dtype is None and isinstance(value, list | tuple):
-        short = (x for x in value if isinstance(x, np.floating) and x.itemsize < MIN_FLOAT_BYTES)
-        dtype = getattr(next(short, None), "dtype", None)
-    if isinstance(dtype, np.dtype) and dtype.kind == "f" and dtype.itemsize < MIN_FLOAT_BYTES:
-        raise ValueError(
-            f"{name} has dtype {dtype}, which keeps 3 significant digits (45.1 is stored as "
-            "45.09375); give float32 or float64"
-        )
-
-
-def shown_number(value: float, digits: int = 12) -> str:
-    """``value`` in ``digits`` significant digits where they give it back, else in full.
-
-    For messages that show a refused value: it must read as what was refused, so
-    ``1000001`` does not read ``1e+06`` (the limit it exceeds) and ``90.0000000000001`` does
-    not read ``90``, while ``0`` and ``1e+07`` keep their short form.  Tries ``digits``, then
-    12, then the shortest repr (which always gives the float back).
-    """
-    value = float(value)
-    for d in dict.fromkeys((digits, 12)):
-        text = f"{value:.{d}g}"
-        if float(text) == value:
-            return text
-    return repr(value)
-
-
-def _real(name: str, value: object) -> float:
-    """Return ``value`` as a finite float, or raise a ValueError naming ``name``.
-
-    Accepted: real numbers (``int``, ``float``, ``fractions.Fraction``, numpy integer and
-    floating scalars).  Refused: ``bool``, strings, complex, ``timedelta64`` (a numpy
-    integer subclass) and ``datetime64``.  ``-0.0`` is returned as ``0.0``.
-    """
-    check_array_input(name, value)
-    if isinstance(value, _NOT_REAL) or not isinstance(value, Real | np.floating | np.integer):
-        raise ValueError(
-            f"{name} must be a finite real number (not bool, string, complex or time), "
-            f"got {value!r}"
-        )
-    try:
-        x = float(value)
-    except OverflowError:  # an integer beyond the float range, such as 10**400
-        raise ValueError(f"{name} must be a finite real number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be a finite real number, got {value!r}")
-    return x + 0.0  # -0.0 -> 0.0
-
-
 def make_medium(
     model: str,
     *,
@@ -235,6 +148,23 @@ def make_medium(
         raise ValueError(f"v0 must be > 0, got {v0!r}")
     if g_ <= 0:
         raise ValueError(f"g must be > 0, got {g!r}")
+    p_ = _exponent(model, p)
+    if not MODEL_TABLE[model].has_drag:
+        n_ = 0.0
+    _check_scales(v0_, g_, v0, g)
+    medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
+    if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
+        shown = shown_number(medium.beta, 6)  # 1000001 must not read "1e+06"
+        raise ValueError(
+            f"the drag number beta = n*v0**p/g = {shown} (n={n!r}, v0={v0!r}, "
+            f"g={g!r}, p={p_:g}) exceeds {BETA_MAX:g}, the largest for which the accuracy "
+            "is promised"
+        )
+    return medium
+
+
+def _exponent(model: str, p: object) -> float:
+    """The exponent of a launch: ``p`` checked for ``power``, the model's own otherwise."""
     entry = MODEL_TABLE[model]
     fixed = entry.exponent
     if fixed is None:
@@ -251,15 +181,17 @@ def make_medium(
                 f"p must lie in [{P_RANGE[0]:g}, {P_RANGE[1]:g}] for model {model!r}, the range "
                 f"over which the accuracy is promised and tested; got {p!r}"
             )
-    else:
-        if p is not None and not (not entry.has_drag or _real("p", p) == fixed):
-            raise ValueError(
-                f"p={p!r} contradicts model {model!r}, whose exponent is {fixed:g}; "
-                f"omit p or use model {FREE_MODEL!r}"
-            )
-        p_ = fixed
-    if not entry.has_drag:
-        n_ = 0.0
+        return p_
+    if p is not None and not (not entry.has_drag or _real("p", p) == fixed):
+        raise ValueError(
+            f"p={p!r} contradicts model {model!r}, whose exponent is {fixed:g}; "
+            f"omit p or use model {FREE_MODEL!r}"
+        )
+    return fixed
+
+
+def _check_scales(v0_: float, g_: float, v0: object, g: object) -> None:
+    """Refuse ``v0**2/g`` or ``v0/g`` outside :data:`SCALE_RANGE` (``v0``, ``g`` as given)."""
     lo, hi = SCALE_RANGE
     for what, log10 in (
         ("v0**2/g", 2.0 * math.log10(v0_) - math.log10(g_)),
@@ -272,15 +204,6 @@ def make_medium(
                 "times dimensionless values down to ~1e-200, which must stay representable; "
                 "choose other units"
             )
-    medium = LaunchProblem(model=model, n=n_, v0=v0_, g=g_, p=p_)
-    if medium.beta > BETA_MAX * (1 + 1e-9):  # slack for n computed from a target beta
-        shown = shown_number(medium.beta, 6)  # 1000001 must not read "1e+06"
-        raise ValueError(
-            f"the drag number beta = n*v0**p/g = {shown} (n={n!r}, v0={v0!r}, "
-            f"g={g!r}, p={p_:g}) exceeds {BETA_MAX:g}, the largest for which the accuracy "
-            "is promised"
-        )
-    return medium
 
 
 def check_angles(
@@ -314,27 +237,8 @@ def check_angles(
     ValueError
         Naming the argument and the first offending value.
     """
-    raw = theta_rad
-    check_array_input(name, raw)
-    if isinstance(raw, list | tuple):
-        for item in raw:
-            if isinstance(item, _NOT_REAL):
-                raise ValueError(f"{name} must be real numbers, got {item!r} in {raw!r}")
-    elif isinstance(raw, _NOT_REAL):
-        raise ValueError(f"{name} must be real numbers, got {raw!r}")
-    try:
-        given = np.asarray(raw)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be real numbers, got {theta_rad!r}") from None
+    given = _real_array(theta_rad, name)
     kind = given.dtype.kind
-    if kind == "O":
-        flat = given.ravel().tolist()
-        if not all(isinstance(x, Real) and not isinstance(x, _NOT_REAL) for x in flat):
-            raise ValueError(f"{name} must be real numbers, got {theta_rad!r}")
-    elif kind not in "iuf":
-        what = {"b": "bools", "c": "complex numbers", "m": "timedelta64", "M": "datetime64"}
-        got = what.get(kind, f"dtype {given.dtype}")
-        raise ValueError(f"{name} must be real numbers (radians), got {got}: {theta_rad!r}")
     ulp = np.finfo(given.dtype).eps if kind == "f" else np.finfo(float).eps
     right, smallest = (
         (90.0, math.degrees(THETA_MIN_RAD)) if unit == "deg" else (np.pi / 2, THETA_MIN_RAD)
@@ -364,3 +268,29 @@ def check_angles(
             f"theta**2/2 is not representable; got {float(arr[tiny][0])!r}"
         )
     return np.minimum(arr, right)
+
+
+def _real_array(theta_rad: ArrayLike, name: str) -> np.ndarray:
+    """``theta_rad`` as an array of real numbers, unconverted; refuses any other type."""
+    raw = theta_rad
+    check_array_input(name, raw)
+    if isinstance(raw, list | tuple):
+        for item in raw:
+            if isinstance(item, _NOT_REAL):
+                raise ValueError(f"{name} must be real numbers, got {item!r} in {raw!r}")
+    elif isinstance(raw, _NOT_REAL):
+        raise ValueError(f"{name} must be real numbers, got {raw!r}")
+    try:
+        given = np.asarray(raw)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be real numbers, got {theta_rad!r}") from None
+    kind = given.dtype.kind
+    if kind == "O":
+        flat = given.ravel().tolist()
+        if not all(isinstance(x, Real) and not isinstance(x, _NOT_REAL) for x in flat):
+            raise ValueError(f"{name} must be real numbers, got {theta_rad!r}")
+    elif kind not in "iuf":
+        what = {"b": "bools", "c": "complex numbers", "m": "timedelta64", "M": "datetime64"}
+        got = what.get(kind, f"dtype {given.dtype}")
+        raise ValueError(f"{name} must be real numbers (radians), got {got}: {theta_rad!r}")
+    return given

@@ -52,14 +52,40 @@ def data_card(config: Mapping[str, Any], software: Mapping[str, str]) -> str:
     maxima_rows = rows("maxima", maxima_columns(fit_degrees))
     fit_rows = rows("fits", fit_columns(fit_degrees), skip=parameters)
     versions = "\n".join(f"- {k}: {v}" for k, v in software.items())
-    return f"""# arcmax study `{name}`
+    header = f"""# arcmax study `{name}`
 
 Launch angles that maximise the arc length of a projectile, in vacuum and in media with drag
 `F/m = -n |v|^(p-1) v`, computed by arcmax {software.get("arcmax", "")} over a grid of
 {len(points)} points (models: {", ".join(models)}; g = {g:g} m/s^2), each swept over
 {len(angles)} launch angles from {angles[0]:g} to {angles[-1]:g} degrees.
 
-## Files
+"""
+    columns = f"""\
+## Columns of the sweeps (the partition column `model`, then `n, v0, p, g, beta` as in `maxima`)
+
+{sweep_rows}
+
+## Columns of the optima (`model`, then `n, v0, p, g, beta` as in `maxima`)
+
+{optima_rows}
+
+## Columns of `maxima`
+
+{maxima_rows}
+
+## Columns of `fits` (`model, n, v0, g, p, beta` as in `maxima`)
+
+One row per (grid point, degree); `coef_k` is empty above the row's degree.
+
+{fit_rows}
+
+"""
+    return header + _files(name, degrees) + columns + _reading(name, versions)
+
+
+def _files(name: str, degrees: str) -> str:
+    """The card's list of the archive's files."""
+    return f"""## Files
 
 - `sweeps/model=<m>/shard-<k>.parquet`: the sweeps, one row per (grid point, angle), in
   shard files Hive-partitioned by model; each model's points are hashed into a power of two
@@ -92,25 +118,12 @@ Launch angles that maximise the arc length of a projectile, in vacuum and in med
 - `manifest.json`: SHA-256 and size of every other file.  Check with `arcmax verify
   {name}.tar.gz`.
 
-## Columns of the sweeps (the partition column `model`, then `n, v0, p, g, beta` as in `maxima`)
+"""
 
-{sweep_rows}
 
-## Columns of the optima (`model`, then `n, v0, p, g, beta` as in `maxima`)
-
-{optima_rows}
-
-## Columns of `maxima`
-
-{maxima_rows}
-
-## Columns of `fits` (`model, n, v0, g, p, beta` as in `maxima`)
-
-One row per (grid point, degree); `coef_k` is empty above the row's degree.
-
-{fit_rows}
-
-## Reading the data
+def _reading(name: str, versions: str) -> str:
+    """How to read the data and restore them, and the software's versions."""
+    return f"""## Reading the data
 
 Every reader gets one table with `model` (from the folder) and float columns.
 

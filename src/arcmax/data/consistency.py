@@ -113,47 +113,8 @@ class StudyConsistency:
         holders: dict[str, dict[str, list[str]]] = {"sweeps": {}, "optima": {}}
         versions = set()
         for name, meta in sorted(self.metas.items()):
-            table = name.split("/", 1)[0]
-            model = name.split("/")[1].removeprefix("model=") if name.count("/") >= 2 else "?"
-            wrong = []
-            if meta.get("g") != g:
-                wrong.append(f"g = {meta.get('g')} but the config has g = {g}")
-            if meta.get("angles_sha256") != angles:
-                wrong.append(
-                    f"angle grid {meta.get('angles_first')}..{meta.get('angles_last')} "
-                    f"({meta.get('angles_count')} angles) is not the config's "
-                    f"{resolved['angles_deg'][0]}..{resolved['angles_deg'][-1]} "
-                    f"({len(resolved['angles_deg'])} angles)"
-                )
-            if meta.get("table") != table or meta.get("model") != model:
-                wrong.append(f"holds table {meta.get('table')!r} of model {meta.get('model')!r}")
-            if foreign_only:
-                pass
-            elif self.version is not None and meta.get("version") != self.version:
-                wrong.append(f"made by arcmax {meta.get('version')}, not {self.version}")
+            wrong = self._shard_problems(name, meta, g, angles, grid, holders, foreign_only)
             versions.add(meta.get("version"))
-            try:
-                keys = json.loads(meta.get("points", "null"))
-                if not isinstance(keys, list):
-                    raise TypeError("no point list")
-            except (ValueError, TypeError) as err:
-                wrong.append(f"no readable point list ({err})")
-                keys = []
-            ident = name.rsplit("/", 1)[-1].removeprefix("shard-").removesuffix(".parquet")
-            if meta.get("shard") != ident:
-                wrong.append(f"is named shard {ident} but holds shard {meta.get('shard')}")
-            per_point = len(resolved["angles_deg"]) if table == "sweeps" else 1
-            rows = None if foreign_only else self.rows.get(name)
-            if rows is not None and rows != len(keys) * per_point:
-                wrong.append(
-                    f"has {rows} rows where its {len(keys)} points make {len(keys) * per_point}"
-                )
-            for key in keys:
-                holders[table].setdefault(str(key), []).append(name)
-                if str(key) not in grid:
-                    wrong.append(f"holds {key}, which is not a point of the config's grid")
-                elif not str(key).startswith(f"{model}/"):
-                    wrong.append(f"holds {key} of another model")
             if wrong:
                 out.append(f"{name}: " + "; ".join(dict.fromkeys(wrong)))
         if self.version is None and len(versions) > 1 and not foreign_only:
@@ -173,23 +134,81 @@ class StudyConsistency:
                     f"{table}/: {twice[0]} is held by several shards: {', '.join(held[twice[0]])}"
                 )
         if self.maxima is not None:
-            rows = self.maxima
-            keys = [
-                point_key(make_point(m, n, v0, p))
-                for m, n, v0, p in zip(
-                    rows["model"], rows["n"], rows["v0"], rows["p"], strict=True
-                )
-            ]
-            if (
-                (not set(keys) <= grid)
-                if foreign_only
-                else (set(keys) != grid or len(keys) != len(grid))
-            ):
-                out.append(
-                    f"maxima.parquet: its {len(keys)} rows are not the config's "
-                    f"{len(grid)} grid points"
-                )
-            other_g = sorted({canonical_number(x) for x in rows["g"]} - {g})
-            if other_g:
-                out.append(f"maxima.parquet: rows with g = {other_g[0]}, the config has g = {g}")
+            out += self._maxima_problems(g, grid, foreign_only)
+        return out
+
+    def _shard_problems(
+        self,
+        name: str,
+        meta: Mapping[str, str],
+        g: str,
+        angles: str,
+        grid: set[str],
+        holders: dict[str, dict[str, list[str]]],
+        foreign_only: bool,
+    ) -> list[str]:
+        """What is wrong with one shard's metadata; records the points it holds."""
+        resolved = self.config["resolved"]  # type: ignore[index]
+        table = name.split("/", 1)[0]
+        model = name.split("/")[1].removeprefix("model=") if name.count("/") >= 2 else "?"
+        wrong = []
+        if meta.get("g") != g:
+            wrong.append(f"g = {meta.get('g')} but the config has g = {g}")
+        if meta.get("angles_sha256") != angles:
+            wrong.append(
+                f"angle grid {meta.get('angles_first')}..{meta.get('angles_last')} "
+                f"({meta.get('angles_count')} angles) is not the config's "
+                f"{resolved['angles_deg'][0]}..{resolved['angles_deg'][-1]} "
+                f"({len(resolved['angles_deg'])} angles)"
+            )
+        if meta.get("table") != table or meta.get("model") != model:
+            wrong.append(f"holds table {meta.get('table')!r} of model {meta.get('model')!r}")
+        if foreign_only:
+            pass
+        elif self.version is not None and meta.get("version") != self.version:
+            wrong.append(f"made by arcmax {meta.get('version')}, not {self.version}")
+        try:
+            keys = json.loads(meta.get("points", "null"))
+            if not isinstance(keys, list):
+                raise TypeError("no point list")
+        except (ValueError, TypeError) as err:
+            wrong.append(f"no readable point list ({err})")
+            keys = []
+        ident = name.rsplit("/", 1)[-1].removeprefix("shard-").removesuffix(".parquet")
+        if meta.get("shard") != ident:
+            wrong.append(f"is named shard {ident} but holds shard {meta.get('shard')}")
+        per_point = len(resolved["angles_deg"]) if table == "sweeps" else 1
+        rows = None if foreign_only else self.rows.get(name)
+        if rows is not None and rows != len(keys) * per_point:
+            wrong.append(
+                f"has {rows} rows where its {len(keys)} points make {len(keys) * per_point}"
+            )
+        for key in keys:
+            holders[table].setdefault(str(key), []).append(name)
+            if str(key) not in grid:
+                wrong.append(f"holds {key}, which is not a point of the config's grid")
+            elif not str(key).startswith(f"{model}/"):
+                wrong.append(f"holds {key} of another model")
+        return wrong
+
+    def _maxima_problems(self, g: str, grid: set[str], foreign_only: bool) -> list[str]:
+        """Whether the maxima table's rows are the config's grid points, at its ``g``."""
+        out = []
+        rows = self.maxima
+        keys = [
+            point_key(make_point(m, n, v0, p))
+            for m, n, v0, p in zip(rows["model"], rows["n"], rows["v0"], rows["p"], strict=True)
+        ]
+        if (
+            (not set(keys) <= grid)
+            if foreign_only
+            else (set(keys) != grid or len(keys) != len(grid))
+        ):
+            out.append(
+                f"maxima.parquet: its {len(keys)} rows are not the config's "
+                f"{len(grid)} grid points"
+            )
+        other_g = sorted({canonical_number(x) for x in rows["g"]} - {g})
+        if other_g:
+            out.append(f"maxima.parquet: rows with g = {other_g[0]}, the config has g = {g}")
         return out

@@ -140,6 +140,14 @@ def brent_many(
         If a bracket has no sign change; the message names the first such index.
     RuntimeError
         If a root is not found in ``maxiter`` steps.
+
+    Notes
+    -----
+    One function, as a numerical kernel: Brent's method is one loop whose state (each root's
+    bracket, its last two steps and the choice of interpolation or bisection) is carried from
+    step to step as arrays over the roots still searching; split into functions, all of that
+    state would pass in and out of each on every step, and the steps are read against
+    :func:`brent` line by line.
     """
     a, b = np.array(a, dtype=float), np.array(b, dtype=float)
     fa, fb = np.array(fa, dtype=float), np.array(fb, dtype=float)

@@ -17,6 +17,21 @@ DIGITS = 7
 UNCERTAINTY_DIGITS = 2
 
 
+#: The page's style sheet: the table scrolls sideways, its first column (the model) in view.
+_STYLE = (
+    "body{font-family:sans-serif;font-size:12px;margin:8px}"
+    ".scroll{overflow-x:auto;max-width:100%}"
+    "table{border-collapse:separate;border-spacing:0}"
+    "th,td{border:1px solid #ccc;border-width:0 1px 1px 0;padding:2px 4px;"
+    "text-align:right}td{white-space:nowrap;background:#fff}"
+    "tr:first-child th{border-top-width:1px}th:first-child,td:first-child{"
+    "border-left-width:1px;position:sticky;left:0;z-index:1;text-align:left}"
+    "th{background:#f0f0f0;font-size:11px;vertical-align:bottom;max-width:8em}"
+    "th.unit{font-weight:normal;font-style:italic}"
+    "span.u{color:#666;font-size:11px}"
+)
+
+
 def column_unit(name: str) -> str:
     """The unit of a maxima column, short: ``degrees``, ``m``, ``s``, ``-``."""
     from arcmax.data.columns import column
@@ -78,34 +93,8 @@ def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:
         ]
         rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
     body = "\n".join(rows)
-    note = (
-        f"<p>The first {len(shown)} of {len(maxima)} rows; the whole table is "
-        "<code>maxima.parquet</code> and <code>maxima.csv</code>.</p>"
-        if len(shown) < len(maxima)
-        else f"<p>{len(maxima)} rows, as in <code>maxima.parquet</code> and "
-        "<code>maxima.csv</code>.</p>"
-    )
-    for c, value in fixed.items():
-        note += (
-            f"<p>{html.escape(c)} = {cell(value)} {html.escape(column_unit(c))} in every row.</p>"
-        )
-    if n_col is not None:
-        note += (
-            "<p>n is in the unit of its row's exponent p, m^(1-p) s^(p-2): 1/s for linear "
-            "drag, 1/m for quadratic.</p>"
-        )
-    style = (
-        "body{font-family:sans-serif;font-size:12px;margin:8px}"
-        ".scroll{overflow-x:auto;max-width:100%}"
-        "table{border-collapse:separate;border-spacing:0}"
-        "th,td{border:1px solid #ccc;border-width:0 1px 1px 0;padding:2px 4px;"
-        "text-align:right}td{white-space:nowrap;background:#fff}"
-        "tr:first-child th{border-top-width:1px}th:first-child,td:first-child{"
-        "border-left-width:1px;position:sticky;left:0;z-index:1;text-align:left}"
-        "th{background:#f0f0f0;font-size:11px;vertical-align:bottom;max-width:8em}"
-        "th.unit{font-weight:normal;font-style:italic}"
-        "span.u{color:#666;font-size:11px}"
-    )
+    note = _note(len(shown), len(maxima), {c: cell(v) for c, v in fixed.items()}, n_col)
+    style = _STYLE
     return (
         "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
@@ -114,3 +103,23 @@ def maxima_html(maxima: pd.DataFrame, title: str = "Maxima") -> str:
         f"<thead><tr>{head}</tr>\n<tr>{units}</tr></thead>\n<tbody>\n{body}\n</tbody>"
         "</table></div>\n</body></html>\n"
     )
+
+
+def _note(shown: int, total: int, fixed: dict[str, str], per_row_n: int | None) -> str:
+    """The lines above the table: how many rows it shows, the constant columns, n's unit."""
+    import html
+
+    note = (
+        f"<p>The first {shown} of {total} rows; the whole table is "
+        "<code>maxima.parquet</code> and <code>maxima.csv</code>.</p>"
+        if shown < total
+        else f"<p>{total} rows, as in <code>maxima.parquet</code> and <code>maxima.csv</code>.</p>"
+    )
+    for c, value in fixed.items():
+        note += f"<p>{html.escape(c)} = {value} {html.escape(column_unit(c))} in every row.</p>"
+    if per_row_n is not None:
+        note += (
+            "<p>n is in the unit of its row's exponent p, m^(1-p) s^(p-2): 1/s for linear "
+            "drag, 1/m for quadratic.</p>"
+        )
+    return note

@@ -182,7 +182,29 @@ def build_study_archive(
     members["config.yaml"] = yaml.safe_dump(dict(config), sort_keys=False).encode()
     members["software.json"] = (json.dumps(software, indent=2, sort_keys=True) + "\n").encode()
     members["README.md"] = data_card(config, software).encode()
-    for path in sorted(sources or []):
+    _add_sources(members, sources or [], source_root, config.get("grid_sheet"))
+    digests = {name: file_digest(source) for name, source in members.items()}
+    members[CRATE_METADATA] = crate_metadata(
+        str(config["study"]),
+        members,
+        config,
+        software,
+        results,
+        source_date_epoch(environ),
+        digests,
+    )
+    return build_archive(output, str(config["study"]), members, digests)
+
+
+def _add_sources(
+    members: dict[str, Source],
+    sources: list[str],
+    source_root: str | os.PathLike[str],
+    sheet: object,
+) -> None:
+    """Add the workflow's source under ``source/``; refuse one that cannot run the study
+    again, and warn when the grid ``sheet`` is not at the path the config gives."""
+    for path in sorted(sources):
         # By the path as listed, not its target: a link is stored under its own name.
         rel = Path(os.path.relpath(os.path.abspath(path), os.path.abspath(source_root)))
         if rel.parts[:1] == ("..",):
@@ -195,7 +217,6 @@ def build_study_archive(
             f"the workflow's source under {source_root} is incomplete; not archiving:\n  "
             + "\n  ".join(incomplete)
         )
-    sheet = config.get("grid_sheet")
     if sheet and f"{SOURCE_DIR}/{PurePosixPath(str(sheet))}" not in members:
         import sys
 
@@ -205,14 +226,3 @@ def build_study_archive(
             f"a rerun from the archive's {SOURCE_DIR}/ needs it at that path",
             file=sys.stderr,
         )
-    digests = {name: file_digest(source) for name, source in members.items()}
-    members[CRATE_METADATA] = crate_metadata(
-        str(config["study"]),
-        members,
-        config,
-        software,
-        results,
-        source_date_epoch(environ),
-        digests,
-    )
-    return build_archive(output, str(config["study"]), members, digests)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -156,12 +156,7 @@ def load_study(
     ConfigError
         With one line naming the key, its value and what is allowed.
     """
-    if warn is None:
-        import warnings
-
-        def warn(message: str) -> None:
-            warnings.warn(message, stacklevel=3)
-
+    warn = warn or _warn
     rules = _load_yaml(schema)
     # An archive's config.yaml (resolved_config) also lists what it resolved to: that is
     # checked against what this code resolves the config to, below, not against the schema.
@@ -171,24 +166,7 @@ def load_study(
     _schema_validate(config, schema)
     _check_study_name(config["study"], rules["properties"]["study"]["pattern"])
     g = float(config["g"])
-    sheet = config.get("grid_sheet")
-    betas: list[float] = []
-    axes: dict[str, tuple[float, ...]] = {}
-    row_order: list[GridPoint] | None = None
-    if sheet and config.get("grid"):
-        raise ConfigError(
-            f"grid_sheet = {sheet!r} and grid = {_show(config['grid'])}: give one of them"
-        )
-    if sheet:
-        points = row_order = _read_sheet(Path(base_dir) / sheet, sheet_schema)
-        source = "grid_sheet"
-    else:
-        if "grid" not in config:
-            raise ConfigError(
-                "grid is missing: give grid (axes model, v0, n or beta, p) or grid_sheet"
-            )
-        points, betas, axes = _grid_points(config["grid"], g)
-        source = "grid"
+    points, betas, axes, row_order, source = _points_of(config, g, sheet_schema, base_dir)
     points, betas = _sorted_points(points, betas)
     _check_media(points, g, source)
 
@@ -196,18 +174,8 @@ def load_study(
     angles = angle_grid_deg(
         float(angles_cfg["start"]), float(angles_cfg["stop"]), float(angles_cfg["step"])
     )
-    degrees = tuple(int(d) for d in config["fit"]["degrees"])
-    if not degrees:
-        raise ConfigError("fit.degrees = []: must list at least 1 polynomial degree (>= 1)")
-    for i, degree in enumerate(degrees):
-        if degree >= len(angles):
-            raise ConfigError(
-                f"fit.degrees[{i}] = {degree!r}: must be below the number of swept angles "
-                f"({len(angles)})"
-            )
-    traj = tuple(float(a) for a in config["plots"]["trajectory_angles"])
-    for i, angle in enumerate(traj):
-        check_smallest_angle(f"plots.trajectory_angles[{i}]", angle)
+    degrees = _fit_degrees(config["fit"]["degrees"], len(angles))
+    traj = _trajectory_angles(config["plots"]["trajectory_angles"])
     featured = _featured(config, points, row_order, betas, axes, g, warn)
     study = Study(
         name=config["study"],
@@ -227,6 +195,59 @@ def load_study(
     if given_resolved is not _NOT_GIVEN:
         _check_resolved(study, given_resolved)
     return study
+
+
+def _warn(message: str) -> None:
+    """The default of :func:`load_study`'s ``warn``: :func:`warnings.warn` at its caller."""
+    import warnings
+
+    warnings.warn(message, stacklevel=3)
+
+
+def _trajectory_angles(given: Any) -> tuple[float, ...]:
+    """The angles of the trajectory figures, each above the smallest launch angle."""
+    traj = tuple(float(a) for a in given)
+    for i, angle in enumerate(traj):
+        check_smallest_angle(f"plots.trajectory_angles[{i}]", angle)
+    return traj
+
+
+def _points_of(
+    config: Mapping[str, Any],
+    g: float,
+    sheet_schema: str | Path | None,
+    base_dir: str | Path,
+) -> tuple[list[GridPoint], list[float], dict[str, tuple[float, ...]], list | None, str]:
+    """The points of the grid or the grid sheet (exactly one of them), with the configured
+    beta of each (a beta grid), the grid's axes, the sheet's row order and which it was."""
+    sheet = config.get("grid_sheet")
+    if sheet and config.get("grid"):
+        raise ConfigError(
+            f"grid_sheet = {sheet!r} and grid = {_show(config['grid'])}: give one of them"
+        )
+    if sheet:
+        points = _read_sheet(Path(base_dir) / sheet, sheet_schema)
+        return points, [], {}, points, "grid_sheet"
+    if "grid" not in config:
+        raise ConfigError(
+            "grid is missing: give grid (axes model, v0, n or beta, p) or grid_sheet"
+        )
+    points, betas, axes = _grid_points(config["grid"], g)
+    return points, betas, axes, None, "grid"
+
+
+def _fit_degrees(given: Any, angles: int) -> tuple[int, ...]:
+    """The polynomial degrees of the fits: at least one, each below the number of angles."""
+    degrees = tuple(int(d) for d in given)
+    if not degrees:
+        raise ConfigError("fit.degrees = []: must list at least 1 polynomial degree (>= 1)")
+    for i, degree in enumerate(degrees):
+        if degree >= angles:
+            raise ConfigError(
+                f"fit.degrees[{i}] = {degree!r}: must be below the number of swept angles "
+                f"({angles})"
+            )
+    return degrees
 
 
 #: ``resolved`` absent from a config (``resolved: null`` is a value, and refused).

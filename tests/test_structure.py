@@ -1,8 +1,10 @@
-"""Dependencies run one way: workflow -> scripts -> API -> core.
+"""Dependencies run one way: workflow -> scripts -> API -> core; no import circles; modules
+and functions of readable size.
 
 Checked two ways: by parsing every import of the core's modules (``ast``, so that an import
 inside a function counts too), and by importing a module in a fresh interpreter and listing
-what it loaded.
+what it loaded.  The import graph of the whole package and the sizes of its modules and
+functions are checked by parsing.
 """
 
 from __future__ import annotations
@@ -165,3 +167,93 @@ def test_engine_imports_no_scipy() -> None:
     so a job that reads tables (the arc-length figures) does not pay for it."""
     loaded = _loaded("import arcmax.engine, arcmax.core, arcmax.api, arcmax.data.shards")
     assert not {m for m in loaded if m.split(".")[0] == "scipy"}
+
+
+#: Most lines of a module of the package.
+MAX_MODULE_LINES = 350
+#: Most lines of a function (its decorators, signature, docstring and body).
+MAX_FUNCTION_LINES = 80
+#: Numerical kernels allowed to be longer, each with its docstring saying why it is one piece.
+KERNELS = {"core/roots.py::brent_many"}
+#: Modules being reworked elsewhere, measured but not yet held to the limit.
+OVER_MODULE_LIMIT = {"core/hodograph.py"}
+
+MODULES = sorted(SRC.rglob("*.py"))
+
+
+def _module_name(path) -> str:
+    parts = path.relative_to(SRC.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """Module -> the modules of arcmax it imports (at any depth of its code, as parsed).
+
+    ``from a.b import c`` counts as an import of ``a.b.c`` when that is a module, else of
+    ``a.b``; an import of a submodule is not counted as one of its parent packages.
+    """
+    names = {_module_name(p): p for p in MODULES}
+    graph: dict[str, set[str]] = {}
+    for name, path in names.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        found: set[str] = set()
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.Import):
+                found.update(alias.name for alias in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    parts = package.split(".")
+                    parts = parts[: len(parts) - node.level + 1]
+                    base = ".".join([*parts, *([node.module] if node.module else [])])
+                for alias in node.names:
+                    sub = f"{base}.{alias.name}"
+                    found.add(sub if sub in names else base)
+        graph[name] = {m for m in found if m in names and m != name}
+    return graph
+
+
+def test_the_import_graph_has_no_circle() -> None:
+    """Exact, by parsing: no module of arcmax imports, directly or through others, a module
+    that imports it (an import inside a function counts too)."""
+    graph = _import_graph()
+    done: set[str] = set()
+
+    def visit(name: str, path: list[str]) -> None:
+        if name in path:
+            circle = [*path[path.index(name) :], name]
+            raise AssertionError("import circle: " + " -> ".join(circle))
+        if name in done:
+            return
+        for target in sorted(graph[name]):
+            visit(target, [*path, name])
+        done.add(name)
+
+    for name in sorted(graph):
+        visit(name, [])
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(SRC)))
+def test_modules_and_functions_are_of_readable_size(path) -> None:
+    """Exact, by counting: every module at most MAX_MODULE_LINES lines, every function at
+    most MAX_FUNCTION_LINES, but the named kernels."""
+    where = path.relative_to(SRC).as_posix()
+    lines = len(path.read_text().splitlines())
+    if where not in OVER_MODULE_LIMIT:
+        assert lines <= MAX_MODULE_LINES, f"{where}: {lines} lines"
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            first = node.decorator_list[0].lineno if node.decorator_list else node.lineno
+            length = node.end_lineno - first + 1
+            if f"{where}::{node.name}" not in KERNELS:
+                assert length <= MAX_FUNCTION_LINES, f"{where}:{node.lineno} {node.name}: {length}"
+
+
+def test_named_kernels_exist_and_say_why() -> None:
+    """Each allowed kernel is there, longer than the limit, with a docstring saying why."""
+    for entry in KERNELS:
+        where, name = entry.split("::")
+        tree = ast.parse((SRC / where).read_text())
+        (node,) = [n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == name]
+        assert node.end_lineno - node.lineno + 1 > MAX_FUNCTION_LINES, entry
+        assert "numerical kernel" in (ast.get_docstring(node) or ""), entry

@@ -8,7 +8,6 @@ names the key, the value and what is allowed.  One job per module:
 :mod:`~arcmax.study.canonical`  the one spelling of a parameter value in paths and tables
 :mod:`~arcmax.study.angles`     the swept angle grid, closed on its stop
 :mod:`~arcmax.study.grid`       grid points, their shards, the study and its paths
-:mod:`~arcmax.study.figure_names` file stems of the figures of a medium
 :mod:`~arcmax.study.yaml_read`  YAML read strictly, with file and line of an error
 :mod:`~arcmax.study.config`     the JSON schema and its messages, the grid merge
 :mod:`~arcmax.study.expand`     a grid's axes checked and expanded
@@ -27,6 +26,7 @@ vectorised checks of 10^5 points.
 
 from __future__ import annotations
 
+from arcmax.figures.stems import arc_length_figure_stem, trajectory_figure_stem
 from arcmax.study.angles import MAX_ANGLES, angle_grid_deg, angles_digest
 from arcmax.study.canonical import (
     CANONICAL_DIGITS,
@@ -44,7 +44,6 @@ from arcmax.study.config import (
 from arcmax.study.errors import ConfigError
 from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS
 from arcmax.study.featured import MAX_FEATURED_EXPONENTS
-from arcmax.study.figure_names import arc_length_figure_stem, trajectory_figure_stem
 from arcmax.study.grid import (
     DEFAULT_SHARD_SIZE,
     OPTIMUM_OBJECTIVES,

@@ -5,11 +5,11 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+from arcmax.figures.stems import medium_figures
 from arcmax.models import FREE_EXPONENT_MODELS, MODELS, MODELS_WITH_DRAG
 from arcmax.study.canonical import canonical_float, canonical_number
 from arcmax.study.config import _show
 from arcmax.study.errors import ConfigError
-from arcmax.study.figure_names import medium_figures
 from arcmax.study.grid import GridPoint
 
 

@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from typing import Any
 
+from arcmax.figures.stems import figure_stems
 from arcmax.models import FREE_EXPONENT_MODELS, MODEL_EXPONENTS, MODELS, MODELS_WITH_DRAG
 from arcmax.study.angles import angles_digest
 from arcmax.study.canonical import canonical_float, canonical_number
-from arcmax.study.figure_names import figure_stems
 
 #: Default of the config key ``shard_size``: grid points per sweep job, as a target (a
 #: model's shards hold half of it to all of it on average, each within ~10% of that mean).

@@ -6,13 +6,14 @@ from here, so that a figure, its title and its caption cannot drift apart.  The 
 caption files (``workflow/report/figures/<key>.rst``) are generated from this table by
 ``python -m arcmax.figures workflow/report/figures``; a test fails when they are stale.
 
-Standard library only: the Snakemake process imports it to label report entries.
+The file stems of a grid point's figures are :mod:`arcmax.figures.stems`; the drawing is
+:mod:`arcmax.plots`.  Standard library only: the Snakemake process imports it to label report
+entries.
 """
 
 from __future__ import annotations
 
 import re
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -342,8 +343,3 @@ def write_captions(folder: str | Path) -> list[Path]:
         path.write_text(caption_text(fig.key), encoding="utf-8")
         written.append(path)
     return written
-
-
-if __name__ == "__main__":  # pragma: no cover - run by hand after editing the table
-    for written in write_captions(sys.argv[1] if len(sys.argv) > 1 else "workflow/report/figures"):
-        print(written)

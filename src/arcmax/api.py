@@ -9,6 +9,7 @@ from numpy.typing import ArrayLike
 
 from arcmax.api_input import _angles, _gravity, _points, _sweep_bracket
 from arcmax.core.flight import Flight
+from arcmax.core.objectives import OBJECTIVES as OBJECTIVE_SPECS
 from arcmax.core.optimize import maximise
 from arcmax.engine import dimensionless_flights, evaluate
 from arcmax.params import (
@@ -35,8 +36,8 @@ SWEEP_COLUMNS = (
 #: O(pairs x panel order), ~20 MB per 10^5 pairs; larger batches are split (deterministically,
 #: so results stay reproducible).
 _PAIRS_PER_CALL = 1 << 16
-#: Objectives of :func:`optimum` and :func:`optima`.
-OBJECTIVES = ("arc_length", "range")
+#: Objectives of :func:`optimum` and :func:`optima`: those the optimiser knows.
+OBJECTIVES = tuple(OBJECTIVE_SPECS)
 
 
 def sweep(

@@ -46,6 +46,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
+# The slope's central difference takes the optimiser's step, 1e-3 rad: here its truncation
+# is ~h^4 L^(5) ~ 1e-15 and its rounding ~1e-16 L / h ~ 1e-13 of the slope.
+from arcmax.core.objectives import DIFF_STEP
 from arcmax.core.quadrature import gauss_legendre
 
 #: Smallest exponent served: the tanh-sinh tail beyond TS_REACH, ~exp(-690 (1 - 2/p)), is
@@ -64,9 +67,6 @@ PANEL = 0.5
 PANEL_NODES = 24
 #: Descent panels at most (the fall from the apex is ~H_inf + a few in ``|z|``).
 MAX_PANELS = 400
-#: Step of the slope's central difference, radians: truncation ~h^4 L^(5) ~ 1e-15, rounding
-#: ~1e-16 L / h ~ 1e-13 of the slope.
-DIFF_STEP = 1e-3
 
 
 def _cosh_p_integral(start: np.ndarray, width: np.ndarray, p: float, nodes: int) -> np.ndarray:

@@ -35,13 +35,12 @@ import numpy as np
 
 from arcmax.core.quadrature import gauss_legendre
 from arcmax.core.roots import brent
+from arcmax.models import P_RANGE  # the exponents whose accuracy the engine promises
 
 #: Gauss-Legendre nodes for the c1 integrals.  The integrands are analytic on [0, 1] with
 #: singularities at distance ~c/s from it, so 64 nodes give rounding-level results (the
 #: tests compare with 128).
 GAUSS_NODES = 64
-#: The exponents for which the engine (and so the checks) promises its accuracy.
-P_RANGE = (0.25, 4.0)
 #: Step of the p scan that brackets sign changes of c1 (c1 is smooth in p; the scan finds
 #: every sign change whose two roots lie further apart than this).
 P_SCAN_STEP = 0.01

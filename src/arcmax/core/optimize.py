@@ -191,9 +191,9 @@ def _bracket_table(objective: Objective, index: np.ndarray, grid: np.ndarray) ->
     :func:`_grid_bracket`).  The argmax, and so the bracket, is the whole grid's
     (``tests/test_optimum_batched.py`` checks every cell of both grids), except where two grid
     values tie to their last bit, which the engine may round differently in batches of other
-    sizes: near the vertical under strong drag, 89.999 against 90 degrees, a review found 14
-    single-point optima of 324 near such ties moved, each within its uncertainty (up to 4.2e-5
-    degrees, 0.56 of it).  44 values a point instead of 185 (arc length), 45 instead of 192
+    sizes: near the vertical under strong drag, 89.999 against 90 degrees, 14 single-point
+    optima of 324 near such ties move, each within its uncertainty (up to 4.2e-5 degrees,
+    0.56 of it).  44 values a point instead of 185 (arc length), 45 instead of 192
     (range).
     """
     size = grid.size

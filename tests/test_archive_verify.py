@@ -1,4 +1,4 @@
-"""arcmax.data.archive.verify_archive on archives that are malformed by construction: its
+"""arcmax.data.verify.verify_archive on archives that are malformed by construction: its
 problems are plain strings, never an exception."""
 
 from __future__ import annotations

@@ -22,7 +22,7 @@ from arcmax.models import FREE_MODEL, MODEL_EXPONENTS, MODEL_TABLE, MODELS
 __all__ = ["build_parser", "check_config", "main", "n_unit", "parse_angles"]
 
 #: Units of the numbers the CLI prints (the model-dependent unit of n is filled in per call).
-UNITS = {
+PRINTED_UNITS = {
     "model": "",
     "objective": "",
     "n": "",
@@ -130,7 +130,7 @@ def _implicit_g(args: argparse.Namespace) -> bool:
 
 
 def _units(result_p: float) -> dict[str, str]:
-    return {**UNITS, "n": n_unit(result_p)}
+    return {**PRINTED_UNITS, "n": n_unit(result_p)}
 
 
 def _print_optimum(result: dict, as_json: bool) -> None:

@@ -6,5 +6,8 @@
 - :mod:`arcmax.science.asymptotics`: what ``theta*`` does as ``beta -> infinity``.
 - :mod:`arcmax.science.convergence`: how polynomial fits of ``L(theta)`` converge to ``theta*``.
 - :mod:`arcmax.science.approx`: a closed-form approximation ``approx_theta_max(p, beta)``.
-- :mod:`arcmax.science.findings`: the Findings section of a study's report.
+- :mod:`arcmax.science.findings`: the Findings section of a study's report, in parts:
+  :mod:`~arcmax.science.findings_weak`, :mod:`~arcmax.science.findings_strong`,
+  :mod:`~arcmax.science.findings_convergence`, :mod:`~arcmax.science.findings_study`, and
+  their formatting, :mod:`~arcmax.science.findings_format`.
 """

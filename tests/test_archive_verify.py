@@ -1,4 +1,4 @@
-"""arcmax.data.archive.verify_archive on archives that are malformed by construction: its
+"""arcmax.data.verify.verify_archive on archives that are malformed by construction: its
 problems are plain strings, never an exception."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import json
 import tarfile
 from pathlib import Path
 
-from arcmax.data.archive import verify_archive
+from arcmax.data.verify import verify_archive
 
 
 def test_verify_reports_a_deeply_nested_manifest(tmp_path: Path) -> None:

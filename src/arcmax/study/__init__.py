@@ -8,13 +8,14 @@ names the key, the value and what is allowed.  One job per module:
 :mod:`~arcmax.study.canonical`  the one spelling of a parameter value in paths and tables
 :mod:`~arcmax.study.angles`     the swept angle grid, closed on its stop
 :mod:`~arcmax.study.grid`       grid points, their shards, the study and its paths
-:mod:`~arcmax.study.figure_names` file stems of the figures of a medium
-:mod:`~arcmax.study.config`     YAML, the JSON schema and its messages, the grid merge
-:mod:`~arcmax.study.expand`     a grid's axes expanded, a grid sheet read
+:mod:`~arcmax.study.yaml_read`  YAML read strictly, with file and line of an error
+:mod:`~arcmax.study.config`     the JSON schema and its messages, the grid merge
+:mod:`~arcmax.study.expand`     a grid's axes checked and expanded
+:mod:`~arcmax.study.sheet`      a grid sheet checked and read
 :mod:`~arcmax.study.featured`   the media of the single-point figures
 :mod:`~arcmax.study.paths`      path lengths against the file system's limits
 :mod:`~arcmax.study.validate`   :func:`load_study`: every check, in order
-:mod:`~arcmax.study.summary`    the resolved config and the one-line summary
+:mod:`~arcmax.study.overview`   the resolved config and the one-line summary
 ============================== ==============================================================
 
 ``import arcmax.study`` loads only the standard library (and :mod:`arcmax.models`), so that
@@ -25,6 +26,7 @@ vectorised checks of 10^5 points.
 
 from __future__ import annotations
 
+from arcmax.figures.stems import arc_length_figure_stem, trajectory_figure_stem
 from arcmax.study.angles import MAX_ANGLES, angle_grid_deg, angles_digest
 from arcmax.study.canonical import (
     CANONICAL_DIGITS,
@@ -38,12 +40,10 @@ from arcmax.study.config import (
     replace_grid,
     require_own_name,
     take_overwrite,
-    yaml_syntax_error,
 )
 from arcmax.study.errors import ConfigError
-from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS, SHEET_COLUMNS
+from arcmax.study.expand import GRID_AXES, MAX_GRID_POINTS
 from arcmax.study.featured import MAX_FEATURED_EXPONENTS
-from arcmax.study.figure_names import arc_length_figure_stem, trajectory_figure_stem
 from arcmax.study.grid import (
     DEFAULT_SHARD_SIZE,
     OPTIMUM_OBJECTIVES,
@@ -56,9 +56,11 @@ from arcmax.study.grid import (
     shard_count,
     shard_points,
 )
+from arcmax.study.overview import resolved_config, study_summary
 from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
-from arcmax.study.summary import resolved_config, study_summary
+from arcmax.study.sheet import SHEET_COLUMNS
 from arcmax.study.validate import load_study
+from arcmax.study.yaml_read import yaml_syntax_error
 
 __all__ = [
     "CANONICAL_DIGITS",

@@ -79,7 +79,7 @@ def _golden_maximum(
     return 0.5 * (a + b)
 
 
-#: Distances from the vertical grid examined per round of the flat-width search.
+#: Distances from the vertical grid examined per step of the flat-width search.
 _FLAT_CHUNK = 6
 
 
@@ -91,7 +91,7 @@ def _flat_width_deg(objective: Objective, idx: np.ndarray, theta: np.ndarray) ->
     The candidates are ``theta -+ d`` for the distances ``d`` of :data:`VERTICAL_GAPS_DEG`, an
     angle beyond the vertical counting as the vertical (distance ``pi/2 - theta``).  The
     largest flat distance is searched from the largest ``d`` down, :data:`_FLAT_CHUNK` at a
-    time, stopping for a point at the first round with a flat candidate: the same maximum
+    time, stopping for a point at the first chunk with a flat candidate: the same maximum
     as examining them all, with fewer values.
     """
     offsets = np.radians(VERTICAL_GAPS_DEG)  # decreasing

@@ -34,21 +34,6 @@ def data_card(config: Mapping[str, Any], software: Mapping[str, str]) -> str:
     fit_degrees = list(config["fit"]["degrees"])
     degrees = ", ".join(map(str, fit_degrees))
     g = float(config["g"])
-    every = int(config.get("keep_sweeps", 1))
-    kept_note = (
-        ""
-        if every == 1
-        else (
-            "The study kept the sweeps of "
-            + (
-                "no point"
-                if every == 0
-                else f"one grid point in {every} (positions 0, {every}, {2 * every}, ... of "
-                "`maxima`)"
-            )
-            + " (config key `keep_sweeps`); the optima, fits and maxima are of every point.\n\n"
-        )
-    )
 
     def rows(table: str, names: Sequence[str], skip: Sequence[str] = ()) -> str:
         """The card's table of ``names`` (but ``skip``), from the column table."""
@@ -95,11 +80,28 @@ One row per (grid point, degree); `coef_k` is empty above the row's degree.
 {fit_rows}
 
 """
-    return header + _files(name, degrees) + columns + _reading(name, versions)
+    files = _files(name, degrees, int(config.get("keep_sweeps", 1)))
+    return header + files + columns + _reading(name, versions)
 
 
-def _files(name: str, degrees: str) -> str:
-    """The card's list of the archive's files."""
+def _kept_note(every: int) -> str:
+    """What the sweeps hold for ``keep_sweeps = every`` (nothing to say for 1)."""
+    if every == 1:
+        return ""
+    which = (
+        "no point"
+        if every == 0
+        else f"one grid point in {every} (positions 0, {every}, {2 * every}, ... of `maxima`)"
+    )
+    return (
+        f"The study kept the sweeps of {which} (config key `keep_sweeps`); the optima, fits "
+        "and maxima are of every point.\n\n"
+    )
+
+
+def _files(name: str, degrees: str, every: int = 1) -> str:
+    """The card's list of the archive's files (``every``: the study's ``keep_sweeps``)."""
+    kept_note = _kept_note(every)
     return f"""## Files
 
 {kept_note}- `sweeps/model=<m>/shard-<k>.parquet`: the sweeps, one row per (grid point, angle), in

@@ -49,13 +49,13 @@ from arcmax.study.grid import (
     OPTIMUM_OBJECTIVES,
     GridPoint,
     Study,
-    kept_points,
     make_point,
     point_key,
     points_digest,
     shard_count,
     shard_points,
 )
+from arcmax.study.kept import kept_points
 from arcmax.study.overview import resolved_config, study_summary
 from arcmax.study.paths import check_path_lengths, interpreter_path_problem, study_paths
 from arcmax.study.sheet import SHEET_COLUMNS

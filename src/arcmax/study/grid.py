@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import zlib
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from typing import Any
@@ -18,6 +18,7 @@ from arcmax.figures.stems import figure_stems
 from arcmax.models import FREE_EXPONENT_MODELS, MODEL_EXPONENTS, MODELS, MODELS_WITH_DRAG
 from arcmax.study.angles import angles_digest
 from arcmax.study.canonical import canonical_float, canonical_number
+from arcmax.study.kept import kept_points
 
 #: Default of the config key ``shard_size``: grid points per sweep job, as a target (a
 #: model's shards hold half of it to all of it on average, each within ~10% of that mean).
@@ -303,20 +304,6 @@ def point_key(point: GridPoint) -> str:
 #: wildcard ``[0-9]{4}``), and the power of two at or below 10^4 is 8192.  Validation refuses
 #: a ``shard_size`` that would need more.
 MAX_SHARDS_PER_MODEL = 8192
-
-
-def kept_points(points: Sequence[GridPoint], every: int) -> list[GridPoint]:
-    """The points whose sweeps a study with ``keep_sweeps = every`` keeps.
-
-    Every point for ``every = 1``; for ``every > 1`` those at positions 0, ``every``,
-    ``2 every``, ... of ``points`` (the grid's order: that of ``config.yaml``'s
-    ``resolved.points`` and of ``maxima.parquet``); none for ``every = 0``.
-    """
-    if every == 1:
-        return list(points)
-    if every <= 0:
-        return []
-    return list(points[::every])
 
 
 def shard_count(points_of_model: int, shard_size: int) -> int:

@@ -170,10 +170,7 @@ def load_study(
     points, betas = _sorted_points(points, betas)
     _check_media(points, g, source)
 
-    angles_cfg = config["angles"]
-    angles = angle_grid_deg(
-        float(angles_cfg["start"]), float(angles_cfg["stop"]), float(angles_cfg["step"])
-    )
+    angles = angle_grid_deg(*(float(config["angles"][k]) for k in ("start", "stop", "step")))
     degrees = _fit_degrees(config["fit"]["degrees"], len(angles))
     traj = _trajectory_angles(config["plots"]["trajectory_angles"])
     featured = _featured(config, points, row_order, betas, axes, g, warn)

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from references.mp_reference import mp_flight_z
 
-from arcmax.core import hodograph
+from arcmax.core import hodograph, landing, panels
 from arcmax.core.hodograph import hodograph_flight
 from arcmax.core.quadrature import barycentric_weights, cumulative_matrix, gauss_legendre
 
@@ -81,7 +81,7 @@ def test_interpolant_root_solves_the_cumulative_integral():
     # Strength 1: for dy a polynomial of degree < order the interpolant is dy itself, so the
     # root of int_-1^x dy = target is known: dy = 1 + x/2 + 3 x^3/10 (positive on [-1, 1])
     # integrates to F(x) = x + x^2/4 + 3 x^4/40 - F(-1).
-    med = hodograph._Panels(None)
+    med = panels._Panels(None)
     x = med.x[:, 0]
     dy = np.repeat((1.0 + x / 2 + 0.3 * x**3)[:, None], 5, axis=1)
 
@@ -90,10 +90,10 @@ def test_interpolant_root_solves_the_cumulative_integral():
 
     root = np.array([-0.999, -0.5, 0.0, 0.7, 0.999999])
     target = big_f(root) - big_f(-1.0)
-    got = hodograph._interpolant_root(med, dy, target, steps=3)
+    got = landing._interpolant_root(med, dy, target, steps=3)
     assert np.max(np.abs(got - root)) < 1e-14
     # The landing's first guess (GUESS_STEPS): within the 1e-9 of the width it promises.
-    guess = hodograph._interpolant_root(med, dy, target)
+    guess = landing._interpolant_root(med, dy, target)
     assert np.max(np.abs(guess - root)) < 1e-9
 
 
@@ -104,7 +104,7 @@ def test_barycentric_weights_interpolate_a_polynomial():
     poly = np.polynomial.Polynomial(np.linspace(1.0, 2.0, pts.size))  # degree 16
     at = np.array([-0.99, -0.3, 0.123, 0.95])
     work = [np.empty((pts.size, at.size)) for _ in range(2)]
-    got = hodograph._barycentric(w, pts[:, None], poly(pts)[:, None] + 0 * at, at, work)
+    got = landing._barycentric(w, pts[:, None], poly(pts)[:, None] + 0 * at, at, work)
     assert np.max(np.abs(got / poly(at) - 1)) < 1e-14
 
 
@@ -116,8 +116,8 @@ def test_interpolant_of_q_integrand_at_rounding(p):
     import mpmath as mp
 
     group = p if p in (1.0, 2.0) else None
-    order = hodograph.ORDERS[group]
-    width = float(hodograph._max_width(np.array([p]))[0])
+    order = panels.ORDERS[group]
+    width = float(panels._max_width(np.array([p]))[0])
     x, _ = gauss_legendre(order)
     cum = cumulative_matrix(order)
     worst = 0.0

@@ -176,7 +176,7 @@ MAX_FUNCTION_LINES = 80
 #: Numerical kernels allowed to be longer, each with its docstring saying why it is one piece.
 KERNELS = {"core/roots.py::brent_many"}
 #: Modules being reworked elsewhere, measured but not yet held to the limit.
-OVER_MODULE_LIMIT = {"core/hodograph.py"}
+OVER_MODULE_LIMIT: set[str] = set()
 
 MODULES = sorted(SRC.rglob("*.py"))
 

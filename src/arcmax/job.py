@@ -67,7 +67,7 @@ def keep_freed_memory() -> bool:
     heap and up to :data:`TRIM_THRESHOLD_BYTES` of free heap kept, a 402-point, 180-angle
     power-law shard takes 0.69 of the page faults (6,700 against 9,800) at the same peak
     memory.  The engine itself keeps its work arrays between panels
-    (:meth:`arcmax.core.hodograph._Panels.scratch`), so the time gained is small (about 1%).
+    (:meth:`arcmax.core.panels._Panels.scratch`), so the time gained is small (about 1%).
 
     Returns ``True`` where it took effect: Linux with glibc, through ``ctypes``.  Elsewhere
     (macOS, Windows, musl) it returns ``False`` and changes nothing.  Under an allocator

@@ -284,6 +284,10 @@ def test_sigint_cancels_running_and_queued_jobs_and_leaves_nothing_half_written(
         return states == ["PENDING", "RUNNING"]
 
     assert wait_for(one_running_one_queued, timeout=120, interval=0.2), run.log[-3000:]
+    # Held, the queued job stays queued until the run is stopped, however slowly a loaded
+    # machine lets Snakemake handle the signal.
+    queued = [j for j, s in cluster.states(run.run_id()).items() if s == "PENDING"]
+    cluster.run("scontrol", "hold", *queued)
     run.proc.send_signal(signal.SIGINT)
     code = run.wait(timeout=120)
     assert code != 0

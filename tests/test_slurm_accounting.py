@@ -229,14 +229,18 @@ def _final_state(cluster: slurm_cluster.Cluster, jobid: str) -> str:
 def test_the_plugins_status_check_reports_a_failed_job(cluster) -> None:
     """The harness of the trap-2 reproduction, on a job that fails: the plugin reports it."""
     name = f"arcmax-trap2-{uuid.uuid4()}"
-    jobid = _submit(cluster, name, "exit 3")
+    jobid = _submit(cluster, name, "sleep 2; exit 3")
     assert _final_state(cluster, jobid) == "FAILED"
-    # The job has ended (sacct says so): "active" can only mean that the plugin's one sacct
-    # query failed, as it may on a loaded machine; asked again, it must say "error".
-    for _ in range(3):
-        verdicts = _plugin_verdicts(cluster, name, jobid)
-        if verdicts["error"]:
-            break
+    # slurmdbd (22.05) may record a job that ends at once under the name "allocation" first;
+    # the plugin finds its jobs by name, so wait until the record carries the job's own name.
+    assert wait_for(
+        lambda: (
+            [jobid] == [r[0] for r in _sacct(cluster, "-X", f"--name={name}", "--format=JobIDRaw")]
+        ),
+        timeout=60,
+        interval=0.5,
+    )
+    verdicts = _plugin_verdicts(cluster, name, jobid)
     if not verdicts["error"]:  # say what the plugin's own query printed
         from snakemake_executor_plugin_slurm.job_status_query import query_job_status_sacct
 

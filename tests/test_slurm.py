@@ -235,7 +235,8 @@ def test_slurm_records_each_rules_threads_memory_and_time_limit(runs, cluster) -
         "keep_sweeps",
     }
     assert not {j["Comment"].split("_wildcards_")[0][5:] for j in jobs} & local
-    for rule in local - {"keep_sweeps"}:  # that one only in a study that thins its sweeps
+    # keep_sweeps runs only in a study that thins its sweeps, the cleanup only over stale files
+    for rule in local - {"keep_sweeps", "remove_stale_outputs"}:
         assert f"localrule {rule}:" in run.log
 
 

@@ -342,7 +342,10 @@ def get_findings():
 
 
 def get_final_targets():
-    """What `snakemake` builds by default: sweeps, fits, maxima, figures and findings."""
+    """What `snakemake` builds by default: sweeps, fits, maxima, figures and findings, and
+    the removal of the stale files found when the workflow was read, if there are any (rule
+    remove_stale_outputs; none is the common case, and then no job is spent on it)."""
+    stale = [f"logs/{STUDY.name}/stale_outputs/{STALE_KEY}.txt"] if STALE_OUTPUTS else []
     return [
         *KEPT_SWEEPS,
         *OPTIMA,
@@ -350,7 +353,7 @@ def get_final_targets():
         f"{RESULTS}/maxima.parquet",
         *STUDY.figure_paths(),
         *get_findings(),
-        f"logs/{STUDY.name}/stale_outputs/{STALE_KEY}.txt",  # rule remove_stale_outputs
+        *stale,
     ]
 
 
@@ -379,14 +382,12 @@ def _remove_stale(listed=None, record=None):
     removed = remove_stale_outputs(RESULTS, current_outputs(), listed)
     folder = Path(f"logs/{STUDY.name}/stale_outputs")
     folder.mkdir(parents=True, exist_ok=True)
-    # None is left: the rule's target of the next reading of the workflow is there already.
-    (folder / f"{stale_key([])}.txt").touch()
     if record is None and not removed:
         return
     record = Path(record or folder / f"{stale_key(removed)}.txt")
     record.write_text("".join(f"removed stale {path}\n" for path in removed))
     for old in folder.glob("*.txt"):  # the records of earlier removals
-        if old.stem not in (record.stem, stale_key([])):
+        if old.stem != record.stem:
             old.unlink()
     if removed:
         print(

@@ -3,11 +3,10 @@
 # model's point count crossed a power of two, the old per-point layout, figures of removed
 # media, a file put there by hand) is deleted by the rule below and listed in
 # logs/<study>/stale_outputs/<key>.txt and on stderr: by the onsuccess hook (workflow/rules/
-# hooks.smk) after every successful run, and by this rule, which the default target holds,
-# for the runs that call no hook (Snakemake calls none when it has nothing to do, and a host
-# workflow none of a module's).  Its output is named by the list of stale files found when
-# the workflow is read (none: "none"), so a new stale file makes it a new target, whatever
-# Snakemake's records say.
+# hooks.smk) after every successful run, and by this rule, which the default target holds
+# when the workflow finds stale files as it is read, for the runs that call no hook
+# (Snakemake calls none when it has nothing to do).  Its output is named by the list of
+# those files, so a new stale file makes it a new target, whatever Snakemake's records say.
 STALE_OUTPUTS = stale_outputs(RESULTS, current_outputs())
 STALE_KEY = stale_key(STALE_OUTPUTS)
 

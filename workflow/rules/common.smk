@@ -345,7 +345,9 @@ def get_final_targets():
     """What `snakemake` builds by default: sweeps, fits, maxima, figures and findings, and
     the removal of the stale files found when the workflow was read, if there are any (rule
     remove_stale_outputs; none is the common case, and then no job is spent on it)."""
-    stale = [f"logs/{STUDY.name}/stale_outputs/{STALE_KEY}.txt"] if STALE_OUTPUTS else []
+    stale = (
+        [f"logs/{STUDY.name}/stale_outputs/{STALE_KEY}.txt"] if STALE_OUTPUTS else []
+    )
     return [
         *KEPT_SWEEPS,
         *OPTIMA,

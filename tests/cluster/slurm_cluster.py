@@ -87,8 +87,17 @@ def state_folder() -> Path:
 
 
 def start_cluster(state: Path, accounting: bool) -> Cluster:
-    """Bring up a cluster in ``state``: skip the test where it cannot run, or fail it where
-    it is required (see the module docstring); fail on any other error."""
+    """Bring up a cluster in ``state``: skip the test where it cannot run (no SLURM, not
+    root, or the cluster group's executor plugins missing), or fail it where it is required
+    (see the module docstring); fail on any other error."""
+    import importlib.util
+
+    for plugin in ("snakemake_executor_plugin_slurm", "snakemake_executor_plugin_cluster_generic"):
+        if importlib.util.find_spec(plugin) is None:  # the README's `uv run pytest` lacks them
+            reason = f"{plugin} is not installed: uv sync --group cluster"
+            if required := required_by():
+                pytest.fail(f"{reason}; {required} is set, so the SLURM tests must run")
+            pytest.skip(reason)
     began = time.monotonic()
     args = [str(UP), *(["--accounting"] if accounting else []), str(state)]
     done = subprocess.run(args, capture_output=True, text=True, timeout=600)

@@ -57,46 +57,6 @@ def _check_row_widths(path: Path, where: str) -> None:
                 )
 
 
-def _sheet_bounds(sheet_schema: str | Path | None) -> dict[str, Mapping[str, Any]]:
-    """The per-column rules of the grid-sheet schema (its ``properties``)."""
-    if sheet_schema is None:
-        return {}
-    return dict(_load_yaml(sheet_schema).get("properties", {}))
-
-
-def _check_row_widths(path: Path, where: str) -> None:
-    """Refuse a header that names a column twice, and a row with more cells than it has.
-
-    pandas would rename a second ``n`` to ``n.1``, and take the extra leading cells of a long
-    row as its index and read the rest shifted, so that the error named a column the file
-    does not have (``n.1``) or the wrong one (``model = '1'``).
-    """
-    width = None
-    row = 0
-    with open(path, encoding="utf-8", errors="replace", newline="") as lines:
-        for line in lines:  # (undecodable bytes: the table reader refuses the file)
-            text = line.rstrip("\r\n")
-            if not text.strip() or text.lstrip().startswith("#"):
-                continue
-            cells = text.split("\t")
-            if width is None:
-                width = len(cells)
-                names = [name.strip() for name in cells]
-                twice = [name for i, name in enumerate(names) if name in names[:i]]
-                if twice:
-                    raise ConfigError(
-                        f"{where}: the header names column {twice[0]!r} twice; the columns "
-                        f"must be {', '.join(SHEET_COLUMNS)}, each once"
-                    )
-                continue
-            row += 1
-            if len(cells) > width:
-                raise ConfigError(
-                    f"{where} row {row}: {len(cells)} tab-separated cells, but the header has "
-                    f"{width} columns ({', '.join(SHEET_COLUMNS)})"
-                )
-
-
 def _read_sheet(path: Path, sheet_schema: str | Path | None) -> list[GridPoint]:
     """Points of a grid sheet (TSV, one row per point, columns model, n, v0, p), in row order.
 
